@@ -1,0 +1,28 @@
+// lion config --dump [--config FILE]: the effective configuration as YAML.
+#include <iostream>
+
+#include "command.h"
+#include "lion/config/lion_config.h"
+
+namespace {
+struct ConfigOptions {
+  std::string config_file;
+  bool dump = false;
+};
+
+lion::cli::CommandRegistrar reg(10, [](CLI::App& app) {
+  auto opts = std::make_shared<ConfigOptions>();
+  auto* sub = app.add_subcommand("config", "Check a config file and print the effective configuration");
+  sub->add_option("--config", opts->config_file, "YAML config file (defaults when absent)")->check(CLI::ExistingFile);
+  sub->add_flag("--dump", opts->dump, "Print the effective configuration as YAML");
+  sub->callback([opts] {
+    const lion::LionConfig config =
+        opts->config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(opts->config_file);
+    if (opts->dump) {
+      std::cout << lion::dumpConfig(config);
+    } else {
+      std::cout << "config OK" << (opts->config_file.empty() ? " (defaults)" : " (" + opts->config_file + ")") << "\n";
+    }
+  });
+});
+}  // namespace

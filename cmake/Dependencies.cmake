@@ -1,0 +1,30 @@
+# Every dependency comes from Debian's packages (scripts/install-deps.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+
+# ROS1 message headers and librosbag_storage. Their CMake configs are catkin-generated;
+# pluginlib's config runs python3 with ament_package, so configure with /usr/bin first on PATH.
+find_package(rosbag_storage REQUIRED)
+find_package(roscpp_serialization REQUIRED)
+find_package(rostime REQUIRED)
+find_package(sensor_msgs REQUIRED)
+find_package(nav_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(std_msgs REQUIRED)
+find_package(tf2_msgs REQUIRED)
+add_library(lion_ros_msgs INTERFACE)
+target_include_directories(lion_ros_msgs SYSTEM INTERFACE
+  ${rosbag_storage_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}
+  ${geometry_msgs_INCLUDE_DIRS} ${std_msgs_INCLUDE_DIRS} ${tf2_msgs_INCLUDE_DIRS}
+  ${roscpp_serialization_INCLUDE_DIRS} ${rostime_INCLUDE_DIRS})
+target_link_libraries(lion_ros_msgs INTERFACE
+  ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
+
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)

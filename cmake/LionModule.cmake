@@ -1,0 +1,31 @@
+set(LION_ALL_MODULES "")
+
+function(lion_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
+  if(LION_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# lion_module(NAME DEPS dep...): library lion_NAME from src/NAME/*.cpp (skipped while the
+# module has no sources yet); public headers under include/lion/NAME/.
+function(lion_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  set(deps "")
+  foreach(d ${M_DEPS})
+    if(d MATCHES "^lion_" AND NOT TARGET ${d})
+      continue()   # a lion module without sources yet
+    endif()
+    list(APPEND deps ${d})
+  endforeach()
+  add_library(lion_${name} STATIC ${srcs})
+  target_include_directories(lion_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+  target_include_directories(lion_${name} SYSTEM PUBLIC ${NANOFLANN_INCLUDE_DIR})
+  target_link_libraries(lion_${name} PUBLIC ${deps} spdlog::spdlog)
+  lion_warnings(lion_${name})
+  set(LION_ALL_MODULES ${LION_ALL_MODULES} lion_${name} PARENT_SCOPE)
+endfunction()

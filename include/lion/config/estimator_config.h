@@ -1,0 +1,83 @@
+#pragma once
+/// Estimator sections of the config: preprocess, gicp, observability, smoother, init.
+#include <string>
+
+#include "lion/config/field.h"
+
+namespace lion {
+
+struct PreprocessConfig : cfg::Section {
+  double voxel_size = 0.5;              ///< voxel-grid leaf size for registration [m]
+  bool deskew = true;                   ///< undistort each point to the scan end time
+  int covariance_neighbors = 10;        ///< k nearest neighbours for per-point covariances
+
+  template <class V>
+  void visit(V& v) {
+    v("voxel_size", voxel_size, cfg::range(0.01, 10.0));
+    v("deskew", deskew);
+    v("covariance_neighbors", covariance_neighbors, cfg::range(5, 100));
+  }
+};
+
+struct GicpConfig : cfg::Section {
+  double max_correspondence_distance = 1.0;  ///< [m]
+  int max_iterations = 30;
+  double rotation_epsilon = 1e-4;       ///< convergence: rotation increment [rad]
+  double translation_epsilon = 1e-4;    ///< convergence: translation increment [m]
+  std::string robust_kernel = "huber";  ///< none | huber | cauchy
+  double robust_kernel_width = 1.0;     ///< on the Mahalanobis residual norm
+  int num_threads = 1;                  ///< TBB threads (results identical for any count)
+
+  template <class V>
+  void visit(V& v) {
+    v("max_correspondence_distance", max_correspondence_distance, cfg::positive());
+    v("max_iterations", max_iterations, cfg::range(1, 1000));
+    v("rotation_epsilon", rotation_epsilon, cfg::positive());
+    v("translation_epsilon", translation_epsilon, cfg::positive());
+    v("robust_kernel", robust_kernel, cfg::oneOf({"none", "huber", "cauchy"}));
+    v("robust_kernel_width", robust_kernel_width, cfg::positive());
+    v("num_threads", num_threads, cfg::range(1, 256));
+  }
+};
+
+struct ObservabilityConfig : cfg::Section {
+  /// "paper": kappa of A_tt; "schur": kappa of A_tt - A_rt^T A_rr^-1 A_rt.
+  std::string metric = "paper";
+  double kappa_threshold = 10.0;        ///< above this LION reports low observability
+
+  template <class V>
+  void visit(V& v) {
+    v("metric", metric, cfg::oneOf({"paper", "schur"}));
+    v("kappa_threshold", kappa_threshold, cfg::atLeast(1.0));
+  }
+};
+
+struct SmootherConfig : cfg::Section {
+  double window = 3.0;                  ///< fixed-lag window [s]
+  int max_iterations = 10;              ///< Ceres iterations per scan
+  int num_threads = 1;
+  double lidar_covariance_scale = 1.0;  ///< multiplies the GICP-Hessian covariance
+
+  template <class V>
+  void visit(V& v) {
+    v("window", window, cfg::range(0.2, 60.0));
+    v("max_iterations", max_iterations, cfg::range(1, 1000));
+    v("num_threads", num_threads, cfg::range(1, 256));
+    v("lidar_covariance_scale", lidar_covariance_scale, cfg::positive());
+  }
+};
+
+struct InitConfig : cfg::Section {
+  double static_duration = 1.0;         ///< IMU data used for gravity and gyro bias [s]
+  double static_gyro_threshold = 0.05;  ///< max angular-rate std for a static start [rad/s]
+  double static_accel_threshold = 0.2;  ///< max specific-force std for a static start [m/s^2]
+
+  template <class V>
+  void visit(V& v) {
+    v("static_duration", static_duration, cfg::range(0.1, 30.0));
+    v("static_gyro_threshold", static_gyro_threshold, cfg::positive());
+    v("static_accel_threshold", static_accel_threshold, cfg::positive());
+  }
+};
+
+}  // namespace lion

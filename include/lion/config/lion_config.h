@@ -1,0 +1,43 @@
+#pragma once
+/// The whole configuration of LION: one section per module. Load with loadConfigFile().
+#include <string>
+
+#include "lion/config/estimator_config.h"
+#include "lion/config/field.h"
+#include "lion/config/sensor_config.h"
+
+namespace lion {
+
+struct LionConfig : cfg::Section {
+  ImuConfig imu;
+  LidarConfig lidar;
+  WheelConfig wheel;
+  ExtrinsicsConfig extrinsics;
+  PreprocessConfig preprocess;
+  GicpConfig gicp;
+  ObservabilityConfig observability;
+  SmootherConfig smoother;
+  InitConfig init;
+
+  template <class V>
+  void visit(V& v) {
+    v("imu", imu);
+    v("lidar", lidar);
+    v("wheel", wheel);
+    v("extrinsics", extrinsics);
+    v("preprocess", preprocess);
+    v("gicp", gicp);
+    v("observability", observability);
+    v("smoother", smoother);
+    v("init", init);
+  }
+};
+
+/// Reads a YAML file over the defaults; throws ConfigError (naming file and key).
+LionConfig loadConfigFile(const std::string& path);
+/// Parses YAML text over the defaults; throws ConfigError.
+LionConfig loadConfigString(const std::string& yaml);
+/// The effective configuration as YAML.
+std::string dumpConfig(const LionConfig& config);
+
+}  // namespace lion
