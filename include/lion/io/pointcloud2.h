@@ -1,0 +1,74 @@
+#pragma once
+/// sensor_msgs/PointCloud2 decoding from the message's field table, whatever the layout:
+/// Velodyne (time float32 s relative), Ouster (t uint32 ns relative), Hesai (timestamp
+/// float64 absolute s), Livox (timestamp / offset_time), and clouds with no per-point time.
+/// Handles point_step padding, organized clouds, is_dense=false and big-endian data.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lion/core/types.h"
+
+namespace lion {
+
+class PointCloudError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Unit and reference of a per-point time field.
+enum class PointTimeUnit : std::uint8_t { kNone, kSecondsRelative, kNanosecondsRelative, kSecondsAbsolute, kNanosecondsAbsolute };
+const char* toString(PointTimeUnit u);
+
+/// One entry of the PointCloud2 field table (PointField datatypes 1..8).
+struct CloudField {
+  std::string name;
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;
+  std::uint32_t count = 1;
+};
+
+/// What the decoder found in a cloud's field table: which field feeds which value.
+struct PointCloudLayout {
+  std::string vendor;            ///< "velodyne", "ouster", "hesai", "livox", "generic"
+  std::string time_field;        ///< "" when the cloud has no per-point time
+  PointTimeUnit time_unit = PointTimeUnit::kNone;
+  bool has_intensity = false;
+  bool has_ring = false;
+  std::string describe() const;  ///< one line, for logs and `lion info`
+};
+
+struct PointCloudDecodeOptions {
+  std::string time_field = "auto";  ///< "auto" or a field name; "none" ignores time fields
+  double min_range = 0.0;           ///< [m], points closer are dropped (0 = keep)
+  double max_range = 1e9;           ///< [m]
+  bool derive_time_from_azimuth = true;
+  double sweep_period = 0.1;        ///< for azimuth-derived times [s]
+};
+
+/// A PointCloud2 message in a ROS-free form (what a bag or node hands the decoder).
+struct RawPointCloud {
+  double stamp = 0.0;               ///< header stamp [s]
+  std::uint32_t height = 1, width = 0;
+  std::vector<CloudField> fields;
+  bool is_bigendian = false;
+  std::uint32_t point_step = 0, row_step = 0;
+  std::vector<std::uint8_t> data;
+  bool is_dense = true;
+};
+
+/// Chooses the layout from the field table (throws PointCloudError when x/y/z are missing
+/// or a chosen time field does not exist).
+PointCloudLayout detectLayout(const RawPointCloud& cloud, const PointCloudDecodeOptions& options);
+
+/// Decodes into a LidarScan (dt relative to the stamp). Throws PointCloudError when the
+/// field table is inconsistent with the data size. NaN/Inf points are dropped and counted.
+LidarScan decodePointCloud(const RawPointCloud& cloud, const PointCloudLayout& layout,
+                           const PointCloudDecodeOptions& options);
+
+/// Encodes a scan in the Velodyne driver layout (x y z intensity float32, ring uint16,
+/// time float32 seconds relative to the stamp).
+RawPointCloud encodeVelodyne(const LidarScan& scan);
+
+}  // namespace lion

@@ -1,0 +1,71 @@
+#pragma once
+/// A simulated world: a triangle mesh ray-cast with Embree 3. Built from a WorldSpec
+/// (sim/world_spec.h: tiles on a grid, room-and-pillar mine, office corridors, props).
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lion::sim {
+
+struct WorldSpec;  // sim/world_spec.h
+
+/// Surface kinds, for intensity and for tests.
+enum class Material : std::uint8_t { kRock = 0, kFloor = 1, kConcrete = 2, kWall = 3, kMetal = 4, kWood = 5, kGlass = 6 };
+
+struct Ray {
+  Eigen::Vector3f origin_W = Eigen::Vector3f::Zero();
+  Eigen::Vector3f dir_W = Eigen::Vector3f::UnitX();   ///< unit length
+  float max_range = 100.0f;                           ///< [m]
+};
+
+struct RayHit {
+  bool hit = false;
+  float range = 0.0f;                                 ///< [m] along dir
+  Eigen::Vector3f normal_W = Eigen::Vector3f::Zero(); ///< unit, facing the ray origin
+  Material material = Material::kRock;
+};
+
+/// A triangle mesh (vertices in W, z up) with a material per triangle.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  std::vector<Material> materials;                    ///< one per triangle
+};
+
+class World {
+ public:
+  /// Builds the mesh from a spec (deterministic for a given seed) and commits the Embree scene.
+  static std::unique_ptr<World> build(const WorldSpec& spec, std::uint64_t seed);
+  /// Wraps an existing mesh (tests, custom worlds).
+  static std::unique_ptr<World> fromMesh(TriangleMesh mesh);
+  ~World();
+
+  /// Casts rays; thread-safe; hits.size() == rays.size() afterwards.
+  void castRays(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
+  RayHit castRay(const Ray& ray) const;
+
+  /// Height of the floor under (x, y): the first surface hit by a ray cast down from just
+  /// under the ceiling at z_hint; NaN when there is no floor there.
+  float floorHeight(float x, float y, float z_hint = 0.0f) const;
+  /// True when a robot of the given radius fits at (x, y): floor below and no wall closer
+  /// than radius in the horizontal plane at wheel-axle height.
+  bool isNavigable(float x, float y, float radius) const;
+
+  const TriangleMesh& mesh() const;
+  /// Axis-aligned bounds of the mesh.
+  Eigen::Vector3f boundsMin() const;
+  Eigen::Vector3f boundsMax() const;
+
+  /// A top view of the world (floor plan at robot height) as SVG, with an optional route
+  /// (x, y in W) drawn over it.
+  std::string topViewSvg(const std::vector<Eigen::Vector2d>& route_xy) const;
+
+ private:
+  World();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lion::sim
