@@ -12,13 +12,20 @@ foreach(dir ${test_dirs})
   if(NOT srcs)
     continue()
   endif()
+  # tests/<module>[_<part>]/ links lion_<module> (and what it depends on), so a module's
+  # tests build without the rest of the tree; directories named after no module link all.
+  string(REGEX REPLACE "_.*" "" lib ${mod})
+  if(TARGET lion_${lib})
+    set(test_libs lion_${lib})
+  else()
+    set(test_libs ${LION_ALL_MODULES})
+  endif()
   add_executable(test_${mod} ${srcs})
-  target_link_libraries(test_${mod} PRIVATE ${LION_ALL_MODULES} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(test_${mod} PRIVATE ${test_libs} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${mod} PRIVATE
     LION_SHARED_DIR="${LION_SHARED_DIR}" LION_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     LION_BINARY_DIR="${CMAKE_BINARY_DIR}" LION_CLI="$<TARGET_FILE:lion>")
-  add_dependencies(test_${mod} lion)
   lion_warnings(test_${mod})
   gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
