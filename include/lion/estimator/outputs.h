@@ -1,0 +1,58 @@
+#pragma once
+/// What the estimator emits besides the IMU-rate odometry (lion/core/types.h).
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "lion/core/types.h"
+#include "lion/imu/nav_state.h"
+
+namespace lion {
+
+/// A smoothed keyframe state (one per processed lidar scan).
+struct KeyframeOutput {
+  double t = 0.0;                       ///< [s], the scan end time
+  Pose T_W_B = Pose::Identity();
+  Vec3 v_W = Vec3::Zero();
+  ImuBias bias;
+  Pose T_B_L = Pose::Identity();        ///< current extrinsic estimate
+  bool lidar_used = false;              ///< a lidar factor was added for this keyframe
+};
+
+/// Observability of one scan (paper: kappa(A_tt)).
+struct ObservabilityOutput {
+  double t = 0.0;
+  double kappa = 0.0;                   ///< condition number of the selected A_tt variant
+  Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();   ///< ascending
+  Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Identity();  ///< columns, in the lidar frame
+  double kappa_schur = 0.0;             ///< the Schur-complement variant, for comparison
+  bool degenerate = false;              ///< kappa above the configured threshold
+};
+
+/// Input and estimator health, emitted once per processed scan and on state changes.
+struct HealthOutput {
+  double t = 0.0;
+  HealthState state = HealthState::kInitializing;
+  std::string reason;                   ///< why not OK ("" when OK)
+  double imu_rate = 0.0;                ///< [Hz] mean since start
+  double lidar_rate = 0.0;
+  double wheel_rate = 0.0;
+  double imu_max_gap = 0.0;             ///< [s]
+  double lidar_max_gap = 0.0;
+  std::size_t imu_dropped = 0;          ///< duplicates + out of order + invalid
+  std::size_t lidar_dropped = 0;
+  std::size_t scans_processed = 0;
+  std::size_t scans_without_lidar_factor = 0;
+  double kappa = 0.0;
+  double gicp_ms = 0.0;                 ///< front-end time for this scan [ms]
+  double smoother_ms = 0.0;             ///< back-end time for this scan [ms]
+};
+
+struct EstimatorCallbacks {
+  std::function<void(const OdometryOutput&)> on_odometry;        ///< IMU rate
+  std::function<void(const KeyframeOutput&)> on_keyframe;
+  std::function<void(const ObservabilityOutput&)> on_observability;
+  std::function<void(const HealthOutput&)> on_health;
+};
+
+}  // namespace lion
