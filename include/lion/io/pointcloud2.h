@@ -3,6 +3,7 @@
 /// Velodyne (time float32 s relative), Ouster (t uint32 ns relative), Hesai (timestamp
 /// float64 absolute s), Livox (timestamp / offset_time), and clouds with no per-point time.
 /// Handles point_step padding, organized clouds, is_dense=false and big-endian data.
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,16 @@ class PointCloudError : public std::runtime_error {
 /// Unit and reference of a per-point time field.
 enum class PointTimeUnit : std::uint8_t { kNone, kSecondsRelative, kNanosecondsRelative, kSecondsAbsolute, kNanosecondsAbsolute };
 const char* toString(PointTimeUnit u);
+
+/// sensor_msgs/PointField datatypes.
+namespace pointfield {
+constexpr std::uint8_t kInt8 = 1, kUint8 = 2, kInt16 = 3, kUint16 = 4, kInt32 = 5, kUint32 = 6, kFloat32 = 7,
+                       kFloat64 = 8;
+}  // namespace pointfield
+/// Size in bytes of one element of a PointField datatype; 0 for an unknown datatype.
+std::size_t pointFieldSize(std::uint8_t datatype);
+/// "float32", "uint16", ...; "invalid(N)" for an unknown datatype.
+std::string pointFieldTypeName(std::uint8_t datatype);
 
 /// One entry of the PointCloud2 field table (PointField datatypes 1..8).
 struct CloudField {
@@ -45,6 +56,9 @@ struct PointCloudDecodeOptions {
   double max_range = 1e9;           ///< [m]
   bool derive_time_from_azimuth = true;
   double sweep_period = 0.1;        ///< for azimuth-derived times [s]
+  /// Spin direction for azimuth-derived times, seen from above (+z): Velodyne spins
+  /// clockwise. The first point of the cloud is taken as the start of the sweep (dt = 0).
+  bool azimuth_clockwise = true;
 };
 
 /// A PointCloud2 message in a ROS-free form (what a bag or node hands the decoder).
@@ -70,5 +84,10 @@ LidarScan decodePointCloud(const RawPointCloud& cloud, const PointCloudLayout& l
 /// Encodes a scan in the Velodyne driver layout (x y z intensity float32, ring uint16,
 /// time float32 seconds relative to the stamp).
 RawPointCloud encodeVelodyne(const LidarScan& scan);
+
+/// Checks that the field table is consistent with the sizes (datatypes known, every field
+/// inside point_step, row_step >= width * point_step, data size == row_step * height).
+/// Throws PointCloudError naming the problem.
+void checkCloudConsistency(const RawPointCloud& cloud);
 
 }  // namespace lion
