@@ -71,6 +71,7 @@ class Preintegration {
   Mat3 dR_dbg_ = Mat3::Zero(), dV_dba_ = Mat3::Zero(), dV_dbg_ = Mat3::Zero(), dP_dba_ = Mat3::Zero(),
        dP_dbg_ = Mat3::Zero();
   Mat15 cov_ = Mat15::Zero();
+  long steps_ = 0;  ///< integrate() calls since reset (periodic re-orthonormalization of dR_)
 };
 
 }  // namespace lion
