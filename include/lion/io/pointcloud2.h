@@ -47,6 +47,11 @@ struct PointCloudLayout {
   PointTimeUnit time_unit = PointTimeUnit::kNone;
   bool has_intensity = false;
   bool has_ring = false;
+  std::string intensity_field;   ///< "intensity" (or "" when absent)
+  std::string ring_field;        ///< "ring", or "line" for Livox (or "" when absent)
+  /// Where the decoded per-point times come from: kMeasured (time_field), kAzimuth
+  /// (no time field, derive_time_from_azimuth) or kNone (all dt = 0).
+  PointTimeSource time_source = PointTimeSource::kNone;
   std::string describe() const;  ///< one line, for logs and `lion info`
 };
 
@@ -73,7 +78,14 @@ struct RawPointCloud {
 };
 
 /// Chooses the layout from the field table (throws PointCloudError when x/y/z are missing
-/// or a chosen time field does not exist).
+/// or a chosen time field does not exist). The time field comes from a fixed table of
+/// known (name, datatype) pairs, tried in this order:
+///   time float32/float64 -> s relative (Velodyne)     t uint32 -> ns relative (Ouster)
+///   offset_time uint32   -> ns relative (Livox)       timestamp float64 -> absolute (Hesai,
+///   Livox): seconds, or nanoseconds when the values are ~1e9 x the header stamp.
+/// options.time_field forces a field ("none": ignore time fields). The choice is logged
+/// (info; a warning when times will be derived from azimuth or are absent): call this once
+/// per topic (and again only when the field table changes) and reuse the layout.
 PointCloudLayout detectLayout(const RawPointCloud& cloud, const PointCloudDecodeOptions& options);
 
 /// Decodes into a LidarScan (dt relative to the stamp). Throws PointCloudError when the
