@@ -4,6 +4,7 @@
 
 #include "lion/config/estimator_config.h"
 #include "lion/config/field.h"
+#include "lion/config/odometry_config.h"
 #include "lion/config/sensor_config.h"
 
 namespace lion {
@@ -18,6 +19,7 @@ struct LionConfig : cfg::Section {
   ObservabilityConfig observability;
   SmootherConfig smoother;
   InitConfig init;
+  OdometryConfig odometry;
 
   template <class V>
   void visit(V& v) {
@@ -30,6 +32,7 @@ struct LionConfig : cfg::Section {
     v("observability", observability);
     v("smoother", smoother);
     v("init", init);
+    v("odometry", odometry);
   }
 };
 
