@@ -1,0 +1,58 @@
+#pragma once
+/// LION: the one entry point. Feed time-ordered sensor data with addImu / addLidar /
+/// addWheel; outputs arrive through the callbacks (IMU-rate odometry, smoothed keyframes,
+/// observability per scan, health). Used by `lion run`, the simulator stream and the ROS node.
+#include <memory>
+#include <string>
+
+#include "lion/config/lion_config.h"
+#include "lion/core/types.h"
+#include "lion/estimator/outputs.h"
+
+namespace lion {
+
+enum class EstimatorMethod : std::uint8_t {
+  kLion,        ///< GICP + IMU pre-integration in the fixed-lag smoother (the paper's LION)
+  kScanToScan,  ///< the GICP chain alone (the paper's Scan-To-Scan); IMU only for the guess
+};
+const char* toString(EstimatorMethod m);
+/// "lion" | "scan-to-scan"; throws std::invalid_argument otherwise.
+EstimatorMethod parseEstimatorMethod(const std::string& name);
+
+/// Totals over a run.
+struct EstimatorSummary {
+  std::size_t imu_samples = 0;
+  std::size_t scans = 0;
+  std::size_t keyframes = 0;
+  std::size_t scans_without_lidar_factor = 0;
+  std::size_t odometry_outputs = 0;
+  double mean_frontend_ms = 0.0;
+  double mean_backend_ms = 0.0;
+  HealthState final_state = HealthState::kInitializing;
+  bool initialized = false;
+  bool moving_start = false;        ///< initialization detected motion (best-effort gravity)
+};
+
+class Estimator {
+ public:
+  /// Validates the config (throws ConfigError).
+  Estimator(const LionConfig& config, EstimatorMethod method, EstimatorCallbacks callbacks);
+  ~Estimator();
+  Estimator(const Estimator&) = delete;
+  Estimator& operator=(const Estimator&) = delete;
+
+  void addImu(const ImuSample& imu);
+  void addLidar(const LidarScan& scan);
+  void addWheel(const WheelSample& wheel);
+  /// Processes what is still pending (scans waiting for IMU data) at the end of a stream.
+  void finish();
+
+  EstimatorSummary summary() const;
+  HealthOutput health() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lion
