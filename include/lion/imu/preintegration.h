@@ -22,6 +22,22 @@ struct ImuNoise {
   double gyro_random_walk = 1.0e-5;     ///< [rad/s^2/sqrt(Hz)]
 };
 
+/// Jacobians of Preintegration::residual() with respect to the states, for the perturbations
+///   pose:  R_W_B <- R_W_B Exp(dphi),  p_W <- p_W + drho   (tangent [dphi; drho]: SO(3) x R^3,
+///          right perturbation of the rotation, additive translation in W; this is
+///          backend/pose_manifold.h; for an SE(3) right perturbation T Exp([dphi; drho])
+///          multiply the drho columns by R_W_B)
+///   v_W <- v_W + dv,  b_a <- b_a + dba,  b_g <- b_g + dbg.
+/// Rows are the residual ordering [rR, rv, rp, rba, rbg]; unwhitened.
+struct ImuResidualJacobians {
+  Eigen::Matrix<double, 15, 6> pose_i = Eigen::Matrix<double, 15, 6>::Zero();  ///< columns [dphi_i; drho_i]
+  Eigen::Matrix<double, 15, 3> v_i = Eigen::Matrix<double, 15, 3>::Zero();
+  Eigen::Matrix<double, 15, 6> bias_i = Eigen::Matrix<double, 15, 6>::Zero();  ///< columns [dba_i; dbg_i]
+  Eigen::Matrix<double, 15, 6> pose_j = Eigen::Matrix<double, 15, 6>::Zero();
+  Eigen::Matrix<double, 15, 3> v_j = Eigen::Matrix<double, 15, 3>::Zero();
+  Eigen::Matrix<double, 15, 6> bias_j = Eigen::Matrix<double, 15, 6>::Zero();
+};
+
 class Preintegration {
  public:
   Preintegration(const ImuNoise& noise, const ImuBias& bias_linearization);
@@ -60,6 +76,10 @@ class Preintegration {
   /// above ([rR, rv, rp, rba, rbg]; rba = ba_j - ba_i, rbg = bg_j - bg_i).
   Vec15 residual(const NavState& i, const ImuBias& bias_i, const NavState& j, const ImuBias& bias_j,
                  const Vec3& g_W) const;
+
+  /// Analytic Jacobians of residual() at the given states (see ImuResidualJacobians).
+  ImuResidualJacobians residualJacobians(const NavState& i, const ImuBias& bias_i, const NavState& j,
+                                         const ImuBias& bias_j, const Vec3& g_W) const;
 
  private:
   ImuNoise noise_;
