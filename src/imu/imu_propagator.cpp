@@ -1,0 +1,118 @@
+#include "lion/imu/imu_propagator.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lion {
+namespace {
+bool finiteSample(const ImuSample& s) { return std::isfinite(s.t) && s.acc_B.allFinite() && s.omega_B.allFinite(); }
+}  // namespace
+
+std::string ImuPropagatorOptions::validate() const {
+  if (!(noise.accel_noise_density > 0.0) || !(noise.gyro_noise_density > 0.0)) return "noise densities must be > 0";
+  if (!g_W.allFinite()) return "gravity must be finite";
+  if (!(max_dt > 0.0)) return "max_dt must be > 0";
+  return "";
+}
+
+const char* toString(PropagateStatus s) {
+  switch (s) {
+    case PropagateStatus::kOk: return "ok";
+    case PropagateStatus::kGap: return "gap";
+    case PropagateStatus::kBeforeState: return "before_state";
+    case PropagateStatus::kInvalid: return "invalid";
+    case PropagateStatus::kNotInitialized: return "not_initialized";
+  }
+  return "?";
+}
+
+ImuPropagator::ImuPropagator(const ImuPropagatorOptions& options) : options_(options), pre_(options.noise, ImuBias{}) {
+  const std::string msg = options_.validate();
+  if (!msg.empty()) throw std::invalid_argument("ImuPropagatorOptions: " + msg);
+}
+
+void ImuPropagator::reset(const NavState& state, const ImuBias& bias, const Mat9& covariance,
+                          const std::optional<ImuSample>& sample_before) {
+  start_ = state;
+  state_ = state;
+  bias_ = bias;
+  cov_start_ = 0.5 * (covariance + covariance.transpose());
+  cov_ = cov_start_;
+  pre_.reset(bias);
+  last_.reset();
+  if (sample_before && finiteSample(*sample_before) && sample_before->t <= state.t) last_ = sample_before;
+  if (last_) omega_B_ = last_->omega_B - bias.gyro;
+  initialized_ = true;
+}
+
+PropagateStatus ImuPropagator::propagate(const ImuSample& s) {
+  if (!initialized_) return PropagateStatus::kNotInitialized;
+  if (!finiteSample(s)) return PropagateStatus::kInvalid;
+  const double t_a = state_.t;
+  if (s.t <= t_a) {
+    if (!last_ || s.t >= last_->t) last_ = s;
+    return PropagateStatus::kBeforeState;
+  }
+  const double dt = s.t - t_a;
+  Vec3 acc = s.acc_B, omega = s.omega_B;
+  if (options_.interpolate && last_ && s.t > last_->t) {
+    const double alpha = (0.5 * (t_a + s.t) - last_->t) / (s.t - last_->t);  // in (0, 1]
+    acc = last_->acc_B + alpha * (s.acc_B - last_->acc_B);
+    omega = last_->omega_B + alpha * (s.omega_B - last_->omega_B);
+  }
+  pre_.integrate(acc, omega, dt);
+  state_ = pre_.predict(start_, bias_, options_.g_W);
+  state_.t = s.t;  // exact sample time (no accumulated rounding of the summed dt)
+
+  // Covariance: F (start error -> current error) and G (pre-integration error -> W).
+  const Mat3 R0 = start_.T_W_B.linear();
+  const double T = pre_.deltaTime();
+  Mat9 F = Mat9::Identity();
+  F.block<3, 3>(0, 0) = pre_.deltaR().transpose();
+  F.block<3, 3>(3, 0) = -R0 * hat(pre_.deltaV());
+  F.block<3, 3>(6, 0) = -R0 * hat(pre_.deltaP());
+  F.block<3, 3>(6, 3) = T * Mat3::Identity();
+  Mat9 G = Mat9::Identity();
+  G.block<3, 3>(3, 3) = R0;
+  G.block<3, 3>(6, 6) = R0;
+  cov_ = F * cov_start_ * F.transpose() + G * pre_.covariance().topLeftCorner<9, 9>() * G.transpose();
+
+  omega_B_ = s.omega_B - bias_.gyro;
+  last_ = s;
+  if (dt > options_.max_dt) {
+    spdlog::warn("ImuPropagator: {:.3f} s between IMU samples at t = {:.6f} (max {:.3f} s); integrated best-effort", dt,
+                 s.t, options_.max_dt);
+    return PropagateStatus::kGap;
+  }
+  return PropagateStatus::kOk;
+}
+
+Mat6 ImuPropagator::poseCovariance() const {
+  Mat6 P;
+  P.block<3, 3>(0, 0) = cov_.block<3, 3>(0, 0);
+  P.block<3, 3>(0, 3) = cov_.block<3, 3>(0, 6);
+  P.block<3, 3>(3, 0) = cov_.block<3, 3>(6, 0);
+  P.block<3, 3>(3, 3) = cov_.block<3, 3>(6, 6);
+  return P;
+}
+
+Mat6 ImuPropagator::poseCovarianceSE3() const {
+  Mat6 J = Mat6::Identity();
+  J.block<3, 3>(3, 3) = state_.T_W_B.linear().transpose();
+  return J * poseCovariance() * J.transpose();
+}
+
+OdometryOutput ImuPropagator::output() const {
+  OdometryOutput out;
+  out.t = state_.t;
+  out.T_W_B = state_.T_W_B;
+  out.v_W = state_.v_W;
+  out.omega_B = omega_B_;
+  out.covariance = poseCovarianceSE3();
+  out.health = HealthState::kOk;
+  return out;
+}
+
+}  // namespace lion
