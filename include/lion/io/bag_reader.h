@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "lion/core/types.h"
 #include "lion/io/pointcloud2.h"
@@ -25,7 +26,19 @@ struct BagReaderOptions {
   std::string wheel_topic = "/wheel/odom";
   bool require_all_topics = false;           ///< missing topic is an error (else a warning)
   PointCloudDecodeOptions cloud;             ///< time field choice, range crop
+  /// Messages are held back until a message stamped this much later has been read, so a
+  /// bag recorded out of stamp order comes out sorted. A message older than one already
+  /// handed out is dropped and counted (BagReadStats::dropped_late). [s]
+  double reorder_window = 0.5;
+  std::size_t reorder_max_messages = 100000; ///< the buffer never holds more than this
+  /// Wheel variances used when an Odometry message's twist covariance is zero.
+  double wheel_speed_noise = 0.05;           ///< [m/s]
+  double wheel_yaw_rate_noise = 0.05;        ///< [rad/s]
 };
+
+struct LionConfig;
+/// Topics, time field, range crop, azimuth sweep and wheel noise from the config.
+BagReaderOptions bagReaderOptionsFromConfig(const LionConfig& config);
 
 /// One message of the stream.
 struct SensorMessage {
@@ -42,6 +55,8 @@ struct BagReadStats {
   std::map<std::string, std::size_t> messages;   ///< per topic
   std::size_t reordered = 0;                     ///< messages whose stamp went back in time and were sorted
   std::size_t dropped_points = 0;                ///< NaN/Inf points dropped
+  std::size_t dropped_duplicates = 0;            ///< same stamp as the previous message of its topic
+  std::size_t dropped_late = 0;                  ///< older than the reorder window could fix
 };
 
 class BagReader {
@@ -64,5 +79,33 @@ class BagReader {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// What `lion info` shows about one topic of a bag.
+struct BagTopicSummary {
+  std::string topic;
+  std::string type;
+  std::size_t count = 0;
+  double first_time = 0.0, last_time = 0.0;  ///< record times [s]
+  double duration = 0.0;                     ///< last - first record time [s]
+  double rate_record = 0.0;   ///< 1 / median record-time period [Hz], as `rosbag info --freq`; 0 if < 2 msgs
+  double rate_stamp = 0.0;    ///< 1 / median header-stamp period [Hz]; 0 if no header or < 2 msgs
+  std::size_t stamp_reorders = 0;            ///< header stamps going back in time
+  // PointCloud2 topics: the first message decoded.
+  bool is_cloud = false;
+  PointCloudLayout layout;
+  std::size_t first_cloud_points = 0;        ///< width * height of the first cloud
+  std::string cloud_error;                   ///< why the first cloud could not be decoded
+};
+
+struct BagSummary {
+  std::string path;
+  double start = 0.0, end = 0.0, duration = 0.0;  ///< record times [s]
+  std::size_t messages = 0;
+  std::vector<BagTopicSummary> topics;       ///< sorted by topic name
+};
+
+/// Reads a whole bag (every message, to get header stamps). Throws BagError naming the
+/// file for a missing, truncated or corrupted bag.
+BagSummary summarizeBag(const std::string& path, const PointCloudDecodeOptions& cloud_options = {});
 
 }  // namespace lion
