@@ -9,13 +9,20 @@ namespace lion {
 struct PreprocessConfig : cfg::Section {
   double voxel_size = 0.5;              ///< voxel-grid leaf size for registration [m]
   bool deskew = true;                   ///< undistort each point to the scan end time
+  /// Deskew evaluates the motion at knots this far apart and moves each point with its
+  /// nearest knot; 0 evaluates it at every distinct point time (exact, slower) [s].
+  double deskew_time_step = 1.0e-4;
   int covariance_neighbors = 10;        ///< k nearest neighbours for per-point covariances
+  /// GICP regularization: covariance eigenvalues become (1, 1, eps) (plane-like) [-].
+  double covariance_epsilon = 1.0e-3;
 
   template <class V>
   void visit(V& v) {
     v("voxel_size", voxel_size, cfg::range(0.01, 10.0));
     v("deskew", deskew);
+    v("deskew_time_step", deskew_time_step, cfg::range(0.0, 0.01));
     v("covariance_neighbors", covariance_neighbors, cfg::range(5, 100));
+    v("covariance_epsilon", covariance_epsilon, cfg::range(1.0e-6, 1.0));
   }
 };
 
