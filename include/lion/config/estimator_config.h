@@ -64,6 +64,10 @@ struct SmootherConfig : cfg::Section {
   int max_iterations = 10;              ///< Ceres iterations per scan
   int num_threads = 1;
   double lidar_covariance_scale = 1.0;  ///< multiplies the GICP-Hessian covariance
+  /// true: states leaving the window are marginalized into a prior (Schur complement);
+  /// false: they are dropped and the oldest remaining state is held fixed (a baseline).
+  bool marginalize = true;
+  bool compute_covariance = true;       ///< 6x6 covariance of the latest pose after each solve
 
   template <class V>
   void visit(V& v) {
@@ -71,6 +75,8 @@ struct SmootherConfig : cfg::Section {
     v("max_iterations", max_iterations, cfg::range(1, 1000));
     v("num_threads", num_threads, cfg::range(1, 256));
     v("lidar_covariance_scale", lidar_covariance_scale, cfg::positive());
+    v("marginalize", marginalize);
+    v("compute_covariance", compute_covariance);
   }
 };
 

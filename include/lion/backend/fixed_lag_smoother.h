@@ -1,0 +1,87 @@
+#pragma once
+/// LION's back-end: a fixed-lag smoother on Ceres over keyframe states {T_W_B, v_W, b_a,
+/// b_g} and one lidar-IMU extrinsic T_B_L for the window. Factors: IMU pre-integration
+/// between consecutive keyframes, relative lidar pose through T_B_L, the initial-state
+/// prior, the extrinsic prior, and the marginalization prior that keeps the information of
+/// keyframes older than the window (SmootherConfig::window).
+///
+/// Usage:
+///   FixedLagSmoother s(config.smoother, config.extrinsics, Vec3(0, 0, -9.81));
+///   s.initialize(x0, b0);
+///   for each keyframe: s.addKeyframe(t, preint_since_previous, lidar_measurement_or_nullopt);
+/// Single-threaded by default (SmootherConfig::num_threads); deterministic.
+#include <ceres/cost_function.h>
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "lion/backend/lidar_factor.h"
+#include "lion/backend/linear_prior.h"
+#include "lion/backend/pose_manifold.h"
+#include "lion/backend/smoother_types.h"
+#include "lion/config/estimator_config.h"
+#include "lion/config/sensor_config.h"
+#include "lion/imu/preintegration.h"
+
+namespace lion {
+
+class FixedLagSmoother {
+ public:
+  /// Throws ConfigError for an invalid config. g_W: gravity in W [m/s^2], e.g. (0, 0, -9.81).
+  FixedLagSmoother(const SmootherConfig& config, const ExtrinsicsConfig& extrinsics, const Vec3& g_W);
+  ~FixedLagSmoother();
+  FixedLagSmoother(const FixedLagSmoother&) = delete;
+  FixedLagSmoother& operator=(const FixedLagSmoother&) = delete;
+
+  /// Starts (or restarts) the window with one keyframe at state.t and a prior on it.
+  void initialize(const NavState& state, const ImuBias& bias, const StatePriorSigmas& sigmas = {});
+  bool initialized() const { return !window_.empty(); }
+
+  /// Adds the keyframe at time t [s] > the previous keyframe's, with the IMU
+  /// pre-integrated from the previous keyframe (its linearization bias should be the
+  /// previous keyframe's bias estimate) and, optionally, the relative lidar pose
+  /// T_Lprev_Lcurr with its information. Solves, then marginalizes states older than the
+  /// window. Bad input (not initialized, time not increasing, non-finite values) is
+  /// rejected with ok = false and a message; the window is unchanged then.
+  SmootherResult addKeyframe(double t, const Preintegration& preint,
+                             const std::optional<LidarMeasurement>& lidar = std::nullopt);
+
+  /// The window's states, oldest first.
+  std::vector<KeyframeEstimate> keyframes() const;
+  KeyframeEstimate latest() const;
+  Pose extrinsic() const;
+  const SmootherConfig& config() const { return config_; }
+
+ private:
+  struct Keyframe {
+    double t = 0.0;
+    double pose[7];        ///< T_W_B: [qx qy qz qw tx ty tz]
+    double speed_bias[9];  ///< [v_W, b_a, b_g]
+  };
+  enum class FactorKind { kImu, kLidar, kStatePrior, kExtrinsicPrior, kMarginalization };
+  struct Factor {
+    FactorKind kind;
+    std::unique_ptr<ceres::CostFunction> cost;
+    std::vector<double*> blocks;
+    std::vector<BlockShape> shapes;
+  };
+
+  void addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost, std::vector<double*> blocks);
+  BlockShape shapeOf(const double* block) const;
+  SmootherResult solve();
+  int shrinkWindow(int& prior_rank);
+  KeyframeEstimate estimateOf(const Keyframe& kf) const;
+
+  SmootherConfig config_;
+  ExtrinsicsConfig extrinsics_config_;
+  Vec3 g_W_;
+  PoseManifold manifold_;
+  std::deque<std::unique_ptr<Keyframe>> window_;
+  double T_B_L_[7];
+  std::vector<Factor> factors_;
+  bool dropped_any_ = false;  ///< SmootherConfig::marginalize == false and a state was dropped
+};
+
+}  // namespace lion

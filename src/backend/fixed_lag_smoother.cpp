@@ -1,0 +1,297 @@
+#include "lion/backend/fixed_lag_smoother.h"
+
+#include <ceres/covariance.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "lion/backend/imu_factor.h"
+#include "lion/backend/marginalization.h"
+
+namespace lion {
+namespace {
+constexpr BlockShape kPoseShape{BlockType::kPose, 7};
+constexpr BlockShape kSpeedBiasShape{BlockType::kVector, 9};
+
+bool finitePose(const Pose& T) { return T.matrix().allFinite(); }
+
+bool preintegrationFinite(const Preintegration& p) {
+  return std::isfinite(p.deltaTime()) && p.deltaR().allFinite() && p.deltaV().allFinite() &&
+         p.deltaP().allFinite() && p.covariance().allFinite();
+}
+}  // namespace
+
+FixedLagSmoother::FixedLagSmoother(const SmootherConfig& config, const ExtrinsicsConfig& extrinsics, const Vec3& g_W)
+    : config_(config), extrinsics_config_(extrinsics), g_W_(g_W) {
+  validateConfig(config_);
+  validateConfig(extrinsics_config_);
+  if (!g_W_.allFinite()) throw std::invalid_argument("FixedLagSmoother: gravity must be finite");
+  poseToParams(extrinsics_config_.T_B_L.toPose(), T_B_L_);
+}
+
+FixedLagSmoother::~FixedLagSmoother() = default;
+
+BlockShape FixedLagSmoother::shapeOf(const double* block) const {
+  if (block == T_B_L_) return kPoseShape;
+  for (const auto& kf : window_) {
+    if (block == kf->pose) return kPoseShape;
+    if (block == kf->speed_bias) return kSpeedBiasShape;
+  }
+  throw std::logic_error("FixedLagSmoother: unknown parameter block");
+}
+
+void FixedLagSmoother::addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost,
+                                 std::vector<double*> blocks) {
+  Factor f;
+  f.kind = kind;
+  f.cost = std::move(cost);
+  for (double* b : blocks) f.shapes.push_back(shapeOf(b));
+  f.blocks = std::move(blocks);
+  factors_.push_back(std::move(f));
+}
+
+void FixedLagSmoother::initialize(const NavState& state, const ImuBias& bias, const StatePriorSigmas& sigmas) {
+  window_.clear();
+  factors_.clear();
+  dropped_any_ = false;
+  poseToParams(extrinsics_config_.T_B_L.toPose(), T_B_L_);
+
+  auto kf = std::make_unique<Keyframe>();
+  kf->t = state.t;
+  poseToParams(state.T_W_B, kf->pose);
+  Eigen::Map<Eigen::Matrix<double, 9, 1>> sb(kf->speed_bias);
+  sb << state.v_W, bias.acc, bias.gyro;
+  window_.push_back(std::move(kf));
+  Keyframe& k0 = *window_.back();
+
+  Eigen::VectorXd w(15);
+  w << Vec3::Constant(1.0 / sigmas.rotation), Vec3::Constant(1.0 / sigmas.position),
+      Vec3::Constant(1.0 / sigmas.velocity), Vec3::Constant(1.0 / sigmas.acc_bias),
+      Vec3::Constant(1.0 / sigmas.gyro_bias);
+  std::vector<Eigen::VectorXd> x0{Eigen::Map<const Eigen::VectorXd>(k0.pose, 7),
+                                  Eigen::Map<const Eigen::VectorXd>(k0.speed_bias, 9)};
+  addFactor(FactorKind::kStatePrior,
+            std::make_unique<LinearPriorFactor>(std::vector<BlockShape>{kPoseShape, kSpeedBiasShape}, std::move(x0),
+                                                Eigen::MatrixXd(w.asDiagonal()), Eigen::VectorXd::Zero(15)),
+            {k0.pose, k0.speed_bias});
+
+  if (extrinsics_config_.estimate_online) {
+    Eigen::VectorXd we(6);
+    we << Vec3::Constant(1.0 / extrinsics_config_.prior_sigma_rotation),
+        Vec3::Constant(1.0 / extrinsics_config_.prior_sigma_translation);
+    addFactor(FactorKind::kExtrinsicPrior,
+              std::make_unique<LinearPriorFactor>(std::vector<BlockShape>{kPoseShape},
+                                                  std::vector<Eigen::VectorXd>{Eigen::Map<const Eigen::VectorXd>(T_B_L_, 7)},
+                                                  Eigen::MatrixXd(we.asDiagonal()), Eigen::VectorXd::Zero(6)),
+              {T_B_L_});
+  }
+  spdlog::debug("FixedLagSmoother: initialized at t={:.6f}", state.t);
+}
+
+KeyframeEstimate FixedLagSmoother::estimateOf(const Keyframe& kf) const {
+  KeyframeEstimate e;
+  e.state.t = kf.t;
+  e.state.T_W_B = paramsToPose(kf.pose);
+  const Eigen::Map<const Eigen::Matrix<double, 9, 1>> sb(kf.speed_bias);
+  e.state.v_W = sb.segment<3>(0);
+  e.bias.acc = sb.segment<3>(3);
+  e.bias.gyro = sb.segment<3>(6);
+  return e;
+}
+
+std::vector<KeyframeEstimate> FixedLagSmoother::keyframes() const {
+  std::vector<KeyframeEstimate> out;
+  out.reserve(window_.size());
+  for (const auto& kf : window_) out.push_back(estimateOf(*kf));
+  return out;
+}
+
+KeyframeEstimate FixedLagSmoother::latest() const {
+  return window_.empty() ? KeyframeEstimate{} : estimateOf(*window_.back());
+}
+
+Pose FixedLagSmoother::extrinsic() const { return paramsToPose(T_B_L_); }
+
+SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& preint,
+                                             const std::optional<LidarMeasurement>& lidar) {
+  const auto t_start = std::chrono::steady_clock::now();
+  SmootherResult res;
+  auto reject = [&](const std::string& why) {
+    spdlog::warn("FixedLagSmoother: keyframe at t={:.6f} rejected: {}", t, why);
+    res.ok = false;
+    res.message = why;
+    res.latest = latest();
+    res.T_B_L = extrinsic();
+    res.window_size = static_cast<int>(window_.size());
+    return res;
+  };
+  if (!initialized()) return reject("not initialized");
+  const Keyframe& prev = *window_.back();
+  if (!std::isfinite(t) || t <= prev.t) return reject("keyframe time does not increase");
+  if (!preintegrationFinite(preint) || preint.deltaTime() <= 0.0) {
+    return reject("pre-integration is empty or not finite");
+  }
+  const double gap = std::abs(preint.deltaTime() - (t - prev.t));
+  if (gap > 0.01 + 0.1 * (t - prev.t)) {
+    spdlog::warn("FixedLagSmoother: pre-integration covers {:.4f} s but keyframes are {:.4f} s apart",
+                 preint.deltaTime(), t - prev.t);
+  }
+
+  // New keyframe, initialized by IMU prediction from the previous one.
+  const KeyframeEstimate prev_est = estimateOf(prev);
+  const NavState pred = preint.predict(prev_est.state, prev_est.bias, g_W_);
+  if (!pred.T_W_B.matrix().allFinite() || !pred.v_W.allFinite()) return reject("IMU prediction not finite");
+  auto kf = std::make_unique<Keyframe>();
+  kf->t = t;
+  poseToParams(pred.T_W_B, kf->pose);
+  Eigen::Map<Eigen::Matrix<double, 9, 1>> sb(kf->speed_bias);
+  sb << pred.v_W, prev_est.bias.acc, prev_est.bias.gyro;
+  Keyframe& prev_kf = *window_.back();
+  window_.push_back(std::move(kf));
+  Keyframe& cur = *window_.back();
+
+  addFactor(FactorKind::kImu, std::make_unique<ImuFactor>(preint, g_W_),
+            {prev_kf.pose, prev_kf.speed_bias, cur.pose, cur.speed_bias});
+
+  if (lidar) {
+    const bool finite = finitePose(lidar->T_Lprev_Lcurr) && lidar->information.allFinite();
+    const bool symmetric =
+        finite && (lidar->information - lidar->information.transpose()).norm() <= 1e-6 * (1.0 + lidar->information.norm());
+    if (!finite || !symmetric) {
+      spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored", t);
+      res.message = "lidar measurement ignored (not finite or not symmetric)";
+    } else {
+      const Mat6 info = lidar->information / config_.lidar_covariance_scale;
+      addFactor(FactorKind::kLidar, makeLidarFactor(lidar->T_Lprev_Lcurr, info), {prev_kf.pose, cur.pose, T_B_L_});
+    }
+  }
+
+  SmootherResult solved = solve();
+  solved.message = res.message.empty() ? solved.message : res.message;
+  solved.marginalized = shrinkWindow(solved.prior_rank);
+  solved.window_size = static_cast<int>(window_.size());
+  solved.total_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+  return solved;
+}
+
+SmootherResult FixedLagSmoother::solve() {
+  SmootherResult res;
+  res.ok = true;
+
+  ceres::Problem::Options popts;
+  popts.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  popts.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  popts.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(popts);
+  for (const auto& kf : window_) {
+    problem.AddParameterBlock(kf->pose, 7, &manifold_);
+    problem.AddParameterBlock(kf->speed_bias, 9);
+  }
+  problem.AddParameterBlock(T_B_L_, 7, &manifold_);
+  if (!extrinsics_config_.estimate_online) problem.SetParameterBlockConstant(T_B_L_);
+  if (!config_.marginalize && dropped_any_) problem.SetParameterBlockConstant(window_.front()->pose);
+  for (const Factor& f : factors_) problem.AddResidualBlock(f.cost.get(), nullptr, f.blocks);
+
+  // Snapshot, to restore if the solve goes wrong.
+  std::vector<std::vector<double>> snapshot;
+  for (const auto& kf : window_) {
+    snapshot.emplace_back(kf->pose, kf->pose + 7);
+    snapshot.emplace_back(kf->speed_bias, kf->speed_bias + 9);
+  }
+  snapshot.emplace_back(T_B_L_, T_B_L_ + 7);
+
+  ceres::Solver::Options opts;
+  opts.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  opts.max_num_iterations = config_.max_iterations;
+  opts.num_threads = config_.num_threads;
+  opts.logging_type = ceres::SILENT;
+  opts.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(opts, &problem, &summary);
+
+  bool finite = true;
+  for (const auto& kf : window_) {
+    finite = finite && Eigen::Map<const Eigen::Matrix<double, 7, 1>>(kf->pose).allFinite() &&
+             Eigen::Map<const Eigen::Matrix<double, 9, 1>>(kf->speed_bias).allFinite();
+  }
+  finite = finite && Eigen::Map<const Eigen::Matrix<double, 7, 1>>(T_B_L_).allFinite();
+
+  res.solver.iterations = static_cast<int>(summary.iterations.size());
+  res.solver.initial_cost = summary.initial_cost;
+  res.solver.final_cost = summary.final_cost;
+  res.solver.solve_time_ms = summary.total_time_in_seconds * 1e3;
+  res.solver.converged = summary.termination_type == ceres::CONVERGENCE;
+  res.solver.usable = summary.IsSolutionUsable() && finite;
+  if (!res.solver.usable) {
+    spdlog::warn("FixedLagSmoother: solve not usable ({}); keeping the initial guess", summary.message);
+    std::size_t s = 0;
+    for (const auto& kf : window_) {
+      std::copy(snapshot[s].begin(), snapshot[s].end(), kf->pose);
+      std::copy(snapshot[s + 1].begin(), snapshot[s + 1].end(), kf->speed_bias);
+      s += 2;
+    }
+    std::copy(snapshot[s].begin(), snapshot[s].end(), T_B_L_);
+    res.message = "solver failed: " + summary.message;
+  }
+
+  if (config_.compute_covariance && res.solver.usable) {
+    ceres::Covariance::Options copts;
+    copts.num_threads = config_.num_threads;
+    ceres::Covariance covariance(copts);
+    double* pose = window_.back()->pose;
+    const std::vector<std::pair<const double*, const double*>> blocks{{pose, pose}};
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> C;
+    if (covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlockInTangentSpace(pose, pose, C.data())) {
+      // Tangent translation is in W; the right perturbation's is in B: rho_B = R^T dt_W.
+      Mat6 A = Mat6::Identity();
+      A.bottomRightCorner<3, 3>() = paramsToPose(pose).linear().transpose();
+      res.covariance = A * Mat6(C) * A.transpose();
+      res.covariance_valid = res.covariance.allFinite();
+    } else {
+      spdlog::warn("FixedLagSmoother: covariance of the latest pose could not be computed");
+    }
+  }
+  res.latest = latest();
+  res.T_B_L = extrinsic();
+  return res;
+}
+
+int FixedLagSmoother::shrinkWindow(int& prior_rank) {
+  int removed = 0;
+  prior_rank = 0;
+  while (window_.size() > 2 && window_.back()->t - window_.front()->t >= config_.window - 1e-6) {
+    Keyframe& old = *window_.front();
+    std::vector<std::size_t> touching;
+    for (std::size_t i = 0; i < factors_.size(); ++i) {
+      const auto& b = factors_[i].blocks;
+      if (std::find(b.begin(), b.end(), old.pose) != b.end() || std::find(b.begin(), b.end(), old.speed_bias) != b.end()) {
+        touching.push_back(i);
+      }
+    }
+    std::unique_ptr<LinearPriorFactor> prior;
+    std::vector<double*> prior_blocks;
+    if (config_.marginalize) {
+      std::vector<FactorRef> refs;
+      for (std::size_t i : touching) refs.push_back({factors_[i].cost.get(), factors_[i].blocks, factors_[i].shapes});
+      std::vector<double*> constant;
+      if (!extrinsics_config_.estimate_online) constant.push_back(T_B_L_);
+      MarginalizationResult m = marginalize(refs, {old.pose, old.speed_bias}, constant);
+      prior = std::move(m.prior);
+      prior_blocks = std::move(m.kept_blocks);
+      prior_rank = m.rank;
+    } else {
+      dropped_any_ = true;
+    }
+    for (auto it = touching.rbegin(); it != touching.rend(); ++it) factors_.erase(factors_.begin() + *it);
+    window_.pop_front();
+    if (prior) addFactor(FactorKind::kMarginalization, std::move(prior), std::move(prior_blocks));
+    ++removed;
+  }
+  return removed;
+}
+
+}  // namespace lion

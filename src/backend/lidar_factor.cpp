@@ -1,0 +1,69 @@
+#include "lion/backend/lidar_factor.h"
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/rotation.h>
+
+#include <Eigen/Eigenvalues>
+
+namespace lion {
+namespace {
+
+struct LidarRelativePoseResidual {
+  LidarRelativePoseResidual(const Pose& T_meas, const Mat6& sqrt_info)
+      : q_meas_inv(Quat(T_meas.linear()).normalized().conjugate()),
+        t_meas(T_meas.translation()),
+        sqrt_info(sqrt_info) {}
+
+  template <typename T>
+  bool operator()(const T* pose_i, const T* pose_j, const T* ext, T* residual) const {
+    using Q = Eigen::Quaternion<T>;
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Map<const Q> q_i(pose_i), q_j(pose_j), q_e(ext);
+    const Eigen::Map<const V3> t_i(pose_i + 4), t_j(pose_j + 4), t_e(ext + 4);
+
+    // T_Bi_Bj = T_W_Bi^-1 T_W_Bj.
+    const Q q_i_inv = q_i.conjugate();
+    const Q q_ij = q_i_inv * q_j;
+    const V3 t_ij = q_i_inv * (t_j - t_i);
+    // T_Li_Lj = T_B_L^-1 T_Bi_Bj T_B_L.
+    const Q q_e_inv = q_e.conjugate();
+    const Q q_pred = q_e_inv * q_ij * q_e;
+    const V3 t_pred = q_e_inv * (q_ij * t_e + t_ij - t_e);
+    // dT = T_meas^-1 T_pred.
+    const Q q_m_inv = q_meas_inv.cast<T>();
+    const Q q_err = q_m_inv * q_pred;
+    const V3 t_err = q_m_inv * (t_pred - t_meas.cast<T>());
+
+    T q_wxyz[4] = {q_err.w(), q_err.x(), q_err.y(), q_err.z()};
+    if (q_wxyz[0] < T(0)) {
+      for (T& c : q_wxyz) c = -c;
+    }
+    Eigen::Matrix<T, 6, 1> e;
+    ceres::QuaternionToAngleAxis(q_wxyz, e.data());
+    e.template tail<3>() = t_err;
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residual);
+    r = sqrt_info.cast<T>() * e;
+    return true;
+  }
+
+  Quat q_meas_inv;
+  Vec3 t_meas;
+  Mat6 sqrt_info;
+};
+
+}  // namespace
+
+Eigen::MatrixXd sqrtInformation(const Eigen::MatrixXd& A) {
+  const Eigen::MatrixXd sym = 0.5 * (A + A.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(sym);
+  const Eigen::VectorXd s = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  return s.asDiagonal() * es.eigenvectors().transpose();
+}
+
+std::unique_ptr<ceres::CostFunction> makeLidarFactor(const Pose& T_Lprev_Lcurr, const Mat6& information) {
+  const Mat6 S = sqrtInformation(information);
+  return std::make_unique<ceres::AutoDiffCostFunction<LidarRelativePoseResidual, 6, 7, 7, 7>>(
+      new LidarRelativePoseResidual(T_Lprev_Lcurr, S));
+}
+
+}  // namespace lion
