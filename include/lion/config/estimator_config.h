@@ -84,12 +84,15 @@ struct InitConfig : cfg::Section {
   double static_duration = 1.0;         ///< IMU data used for gravity and gyro bias [s]
   double static_gyro_threshold = 0.05;  ///< max angular-rate std for a static start [rad/s]
   double static_accel_threshold = 0.2;  ///< max specific-force std for a static start [m/s^2]
+  /// |mean specific force| may differ from imu.gravity by this much, else a warning [m/s^2]
+  double accel_magnitude_tolerance = 0.5;
 
   template <class V>
   void visit(V& v) {
     v("static_duration", static_duration, cfg::range(0.1, 30.0));
     v("static_gyro_threshold", static_gyro_threshold, cfg::positive());
     v("static_accel_threshold", static_accel_threshold, cfg::positive());
+    v("accel_magnitude_tolerance", accel_magnitude_tolerance, cfg::positive());
   }
 };
 
