@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lion/imu/sample_interpolation.h"
+
 namespace lion {
 namespace {
 bool finiteSample(const ImuSample& s) { return std::isfinite(s.t) && s.acc_B.allFinite() && s.omega_B.allFinite(); }
@@ -58,9 +60,9 @@ PropagateStatus ImuPropagator::propagate(const ImuSample& s) {
   const double dt = s.t - t_a;
   Vec3 acc = s.acc_B, omega = s.omega_B;
   if (options_.interpolate && last_ && s.t > last_->t) {
-    const double alpha = (0.5 * (t_a + s.t) - last_->t) / (s.t - last_->t);  // in (0, 1]
-    acc = last_->acc_B + alpha * (s.acc_B - last_->acc_B);
-    omega = last_->omega_B + alpha * (s.omega_B - last_->omega_B);
+    const ImuSample mid = lerpSample(*last_, s, 0.5 * (t_a + s.t));
+    acc = mid.acc_B;
+    omega = mid.omega_B;
   }
   pre_.integrate(acc, omega, dt);
   state_ = pre_.predict(start_, bias_, options_.g_W);
