@@ -25,6 +25,7 @@ struct RayHit {
   float range = 0.0f;                                 ///< [m] along dir
   Eigen::Vector3f normal_W = Eigen::Vector3f::Zero(); ///< unit, facing the ray origin
   Material material = Material::kRock;
+  std::uint32_t triangle = 0;                         ///< index into World::mesh().triangles
 };
 
 /// A triangle mesh (vertices in W, z up) with a material per triangle.
@@ -38,8 +39,13 @@ class World {
  public:
   /// Builds the mesh from a spec (deterministic for a given seed) and commits the Embree scene.
   static std::unique_ptr<World> build(const WorldSpec& spec, std::uint64_t seed);
-  /// Wraps an existing mesh (tests, custom worlds).
+  /// Wraps an existing mesh (tests, custom worlds). Convention: triangle winding
+  /// ((v1 - v0) x (v2 - v0)) points into the free space; floorHeight relies on it.
+  /// Empty materials mean kRock everywhere. Throws std::invalid_argument on a bad mesh.
   static std::unique_ptr<World> fromMesh(TriangleMesh mesh);
+  /// As fromMesh, where triangles [num_shell_triangles, end) are props (boxes, pipes):
+  /// floorHeight ignores them, rays and isNavigable see them.
+  static std::unique_ptr<World> fromMeshWithProps(TriangleMesh mesh, std::size_t num_shell_triangles);
   ~World();
 
   /// Casts rays; thread-safe; hits.size() == rays.size() afterwards.
@@ -54,6 +60,10 @@ class World {
   bool isNavigable(float x, float y, float radius) const;
 
   const TriangleMesh& mesh() const;
+  /// Triangles [0, numShellTriangles()) are walls, floor and roof; the rest are props.
+  std::size_t numShellTriangles() const;
+  /// Memory held by the world [bytes]: the mesh plus what Embree allocated (BVH, buffers).
+  std::size_t memoryBytes() const;
   /// Axis-aligned bounds of the mesh.
   Eigen::Vector3f boundsMin() const;
   Eigen::Vector3f boundsMax() const;

@@ -1,0 +1,179 @@
+#pragma once
+/// Description of a simulated world, read from the `world:` section of a scenario YAML
+/// (cfg::YamlReader: unknown keys are errors). Three kinds:
+///  - tiles:  a grid of SubT-style tiles (straight, bend, T, 4-way, dead end, room);
+///  - mine:   a room-and-pillar coal mine (entries x crosscuts around pillars, NIOSH-like);
+///  - office: straight corridors joined at corners/rooms, with "features" segments (doors,
+///            recesses, side openings, furniture) and "plain" segments (smooth, featureless).
+/// All lengths in metres. W is z-up; the nominal floor is z = 0.
+#include <string>
+#include <vector>
+
+#include "lion/config/field.h"
+
+namespace lion::sim {
+
+/// Rock roughness (walls, pillars, roof) and floor unevenness. Office walls are smooth by
+/// construction: the wall_* keys apply to rock surfaces only (kinds tiles and mine).
+struct RoughnessSpec : cfg::Section {
+  double wall_amplitude = 0.2;         ///< [m] amplitude of the coarsest noise octave on rock (0: smooth); std ~0.3x
+  double wall_wavelength = 6.4;        ///< [m] wavelength of the coarsest octave
+  int wall_octaves = 4;                ///< octaves, each half the wavelength of the previous
+  double persistence = 0.5;            ///< amplitude ratio between consecutive octaves
+  double floor_amplitude = 0.03;       ///< [m] floor bumps (applies to every kind but office)
+  double floor_wavelength = 2.5;       ///< [m]
+  double undulation_amplitude = 0.25;  ///< [m] slow floor height change (roll/pitch of the robot)
+  double undulation_wavelength = 40.0; ///< [m]
+
+  template <class V>
+  void visit(V& v) {
+    v("wall_amplitude", wall_amplitude, cfg::range(0.0, 1.0));
+    v("wall_wavelength", wall_wavelength, cfg::range(0.5, 100.0));
+    v("wall_octaves", wall_octaves, cfg::range(1, 8));
+    v("persistence", persistence, cfg::range(0.0, 1.0));
+    v("floor_amplitude", floor_amplitude, cfg::range(0.0, 0.5));
+    v("floor_wavelength", floor_wavelength, cfg::range(0.5, 100.0));
+    v("undulation_amplitude", undulation_amplitude, cfg::range(0.0, 5.0));
+    v("undulation_wavelength", undulation_wavelength, cfg::range(1.0, 1000.0));
+  }
+};
+
+/// Tile grid. `rows` lists the rows from north (+y) to south; each row is a
+/// whitespace-separated list of tokens <type><rotation>, rotation = quarter turns CCW:
+///   S straight (open E,W)   B bend (open E,N)   T T-junction (open E,W,N)
+///   X 4-way (open E,N,W,S)  D dead end (open E) R room (open E,W)   . solid (no tile)
+/// Openings that lead nowhere are closed by rock.
+struct TilesSpec : cfg::Section {
+  std::vector<std::string> rows{"D0 S0 S0 X0 S0 D2"};
+  double tile_size = 20.0;             ///< [m] edge of a square tile
+  double tunnel_width = 4.0;           ///< [m]
+  double tunnel_height = 3.5;          ///< [m]
+  double arch_radius = 1.2;            ///< [m] rounding of the wall/roof corners (0: square)
+  double room_size = 12.0;             ///< [m] edge of the square room of an R tile
+  double room_height = 5.0;            ///< [m]
+  std::vector<double> origin{0.0, 0.0};///< [m] W position (x, y) of the centre of the first tile of the first row
+
+  template <class V>
+  void visit(V& v) {
+    v("rows", rows);
+    v("tile_size", tile_size, cfg::range(4.0, 200.0));
+    v("tunnel_width", tunnel_width, cfg::range(1.0, 30.0));
+    v("tunnel_height", tunnel_height, cfg::range(1.0, 30.0));
+    v("arch_radius", arch_radius, cfg::range(0.0, 15.0));
+    v("room_size", room_size, cfg::range(1.0, 200.0));
+    v("room_height", room_height, cfg::range(1.0, 50.0));
+    v("origin", origin, cfg::ofSize(2));
+  }
+  std::string validate() const;
+};
+
+/// Room-and-pillar mine: `entries` parallel tunnels along x, `crosscuts` tunnels along y,
+/// rectangular pillars between them.
+struct MineSpec : cfg::Section {
+  int entries = 5;                     ///< tunnels along x
+  int crosscuts = 8;                   ///< tunnels along y
+  double pillar_length = 20.0;         ///< [m] pillar extent along x (between crosscuts)
+  double pillar_width = 14.0;          ///< [m] pillar extent along y (between entries)
+  double entry_width = 6.0;            ///< [m] width of entries and crosscuts
+  double height = 2.2;                 ///< [m] seam height
+  double corner_radius = 0.3;          ///< [m] rounding of the rib/roof corners
+  std::vector<double> origin{0.0, 0.0};///< [m] W position of the intersection of entry 0 and crosscut 0
+
+  template <class V>
+  void visit(V& v) {
+    v("entries", entries, cfg::range(1, 100));
+    v("crosscuts", crosscuts, cfg::range(1, 200));
+    v("pillar_length", pillar_length, cfg::range(1.0, 200.0));
+    v("pillar_width", pillar_width, cfg::range(1.0, 200.0));
+    v("entry_width", entry_width, cfg::range(1.0, 30.0));
+    v("height", height, cfg::range(1.0, 20.0));
+    v("corner_radius", corner_radius, cfg::range(0.0, 5.0));
+    v("origin", origin, cfg::ofSize(2));
+  }
+  std::string validate() const;
+};
+
+/// Office: a path of segments starting at `origin` heading `heading`. Tokens:
+///   "features L"  corridor of length L [m] with doors, recesses, side openings, furniture
+///   "plain L"     corridor of length L with smooth featureless walls
+///   "room L"      a room of length L and width room_width centred on the path
+///   "left" / "right"  a 90 deg corner
+/// The two ends of the path are closed by walls.
+struct OfficeSpec : cfg::Section {
+  std::vector<std::string> segments{"room 6", "features 12", "plain 36", "features 12", "room 6"};
+  double corridor_width = 2.0;         ///< [m]
+  double height = 2.7;                 ///< [m]
+  double room_width = 6.0;             ///< [m]
+  double room_height = 3.0;            ///< [m]
+  double feature_spacing = 2.5;        ///< [m] mean spacing of features along each wall
+  double door_weight = 0.35;           ///< relative frequency of doors (recessed 0.15 m, 0.9 x 2.1 m)
+  double recess_weight = 0.2;          ///< of full-height recesses (0.5 m deep)
+  double opening_weight = 0.15;        ///< of side openings (closed stubs, 3 m deep)
+  double furniture_weight = 0.3;       ///< of furniture against the wall (cabinets, benches)
+  std::vector<double> origin{0.0, 0.0};///< [m] W position of the start of the path (its closed end)
+  double heading = 0.0;                ///< [rad] initial direction of the path (0: +x)
+
+  template <class V>
+  void visit(V& v) {
+    v("segments", segments);
+    v("corridor_width", corridor_width, cfg::range(0.8, 20.0));
+    v("height", height, cfg::range(1.5, 20.0));
+    v("room_width", room_width, cfg::range(0.8, 100.0));
+    v("room_height", room_height, cfg::range(1.5, 20.0));
+    v("feature_spacing", feature_spacing, cfg::range(0.5, 100.0));
+    v("door_weight", door_weight, cfg::nonNegative());
+    v("recess_weight", recess_weight, cfg::nonNegative());
+    v("opening_weight", opening_weight, cfg::nonNegative());
+    v("furniture_weight", furniture_weight, cfg::nonNegative());
+    v("origin", origin, cfg::ofSize(2));
+    v("heading", heading, cfg::range(-10.0, 10.0));
+  }
+  std::string validate() const;
+};
+
+/// Props along tunnels (tiles, mine). Spacings 0 disable a prop.
+struct PropsSpec : cfg::Section {
+  double timber_spacing = 0.0;         ///< [m] between timber sets (two posts + cap) along tunnels
+  double timber_probability = 1.0;     ///< chance that a timber set is present at each slot
+  bool pipes = false;                  ///< a pipe along one rib of every tunnel
+  bool ducts = false;                  ///< a ventilation duct under the roof
+  bool rails = false;                  ///< two rails on the floor
+  double box_spacing = 0.0;            ///< [m] slots for boxes/crates along each rib
+  double box_probability = 0.5;        ///< chance of a box at each slot
+
+  template <class V>
+  void visit(V& v) {
+    v("timber_spacing", timber_spacing, cfg::range(0.0, 1000.0));
+    v("timber_probability", timber_probability, cfg::range(0.0, 1.0));
+    v("pipes", pipes);
+    v("ducts", ducts);
+    v("rails", rails);
+    v("box_spacing", box_spacing, cfg::range(0.0, 1000.0));
+    v("box_probability", box_probability, cfg::range(0.0, 1.0));
+  }
+  std::string validate() const;
+};
+
+struct WorldSpec : cfg::Section {
+  std::string kind = "tiles";          ///< tiles | mine | office
+  double cell_size = 0.3;              ///< [m] polygonization cell: triangle edges are about this long
+  RoughnessSpec roughness;
+  TilesSpec tiles;
+  MineSpec mine;
+  OfficeSpec office;
+  PropsSpec props;
+
+  template <class V>
+  void visit(V& v) {
+    v("kind", kind, cfg::oneOf({"tiles", "mine", "office"}));
+    v("cell_size", cell_size, cfg::range(0.05, 2.0));
+    v("roughness", roughness);
+    v("tiles", tiles);
+    v("mine", mine);
+    v("office", office);
+    v("props", props);
+  }
+  std::string validate() const;
+};
+
+}  // namespace lion::sim

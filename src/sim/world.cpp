@@ -1,0 +1,232 @@
+// World: Embree 3 scene over a TriangleMesh; ray casting, floor height, navigability.
+#include "lion/sim/world.h"
+
+#include <Eigen/Geometry>
+#include <embree3/rtcore.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+
+namespace lion::sim {
+namespace {
+
+void embreeError(void*, RTCError code, const char* str) { spdlog::error("embree error {}: {}", static_cast<int>(code), str ? str : ""); }
+
+constexpr float kAxleHeight = 0.25f;  // [m] height of the navigability probe above the floor
+constexpr int kProbeDirections = 16;
+
+// Counts the bytes Embree holds (BVH, buffers), through its memory monitor.
+bool memoryMonitor(void* user, ssize_t bytes, bool) {
+  static_cast<std::atomic<std::int64_t>*>(user)->fetch_add(bytes);
+  return true;
+}
+
+// Intersection context that rejects props (triangles at or after num_shell), for floor queries.
+struct ShellOnlyContext {
+  RTCIntersectContext base;  // first member: Embree passes &base back to the filter
+  unsigned num_shell = 0;
+};
+
+void shellOnlyFilter(const RTCFilterFunctionNArguments* args) {
+  const auto* ctx = reinterpret_cast<const ShellOnlyContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    if (RTCHitN_primID(args->hit, args->N, i) >= ctx->num_shell) args->valid[i] = 0;
+  }
+}
+
+}  // namespace
+
+struct World::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  TriangleMesh mesh;
+  std::size_t num_shell = 0;  ///< triangles [0, num_shell) are the shell (walls, floor, roof); the rest are props
+  Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();
+  std::atomic<std::int64_t> embree_bytes{0};
+
+  /// Unit normal of triangle prim by its winding ((v1 - v0) x (v2 - v0)).
+  Eigen::Vector3f orientedNormal(unsigned prim) const;
+  /// Nearest hit in [tnear, tfar]; shell_only ignores props.
+  bool intersect(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar, float& t, unsigned& prim,
+                 bool shell_only = false) const;
+  RayHit makeHit(const Ray& ray, float t, unsigned prim) const;
+};
+
+World::World() : impl_(std::make_unique<Impl>()) {}
+
+World::~World() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
+  if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+std::unique_ptr<World> World::fromMesh(TriangleMesh mesh) {
+  return fromMeshWithProps(std::move(mesh), std::numeric_limits<std::size_t>::max());
+}
+
+std::unique_ptr<World> World::fromMeshWithProps(TriangleMesh mesh, std::size_t num_shell_triangles) {
+  if (mesh.triangles.empty()) throw std::invalid_argument("World::fromMesh: the mesh has no triangles");
+  if (mesh.materials.empty()) mesh.materials.assign(mesh.triangles.size(), Material::kRock);
+  if (mesh.materials.size() != mesh.triangles.size())
+    throw std::invalid_argument("World::fromMesh: materials.size() must equal triangles.size()");
+  const int nv = static_cast<int>(mesh.vertices.size());
+  for (const auto& t : mesh.triangles) {
+    if (t.minCoeff() < 0 || t.maxCoeff() >= nv) throw std::invalid_argument("World::fromMesh: triangle index out of range");
+  }
+  for (const auto& v : mesh.vertices) {
+    if (!v.allFinite()) throw std::invalid_argument("World::fromMesh: non-finite vertex");
+  }
+  std::unique_ptr<World> w(new World());
+  Impl& im = *w->impl_;
+  im.mesh = std::move(mesh);
+  im.num_shell = std::min(num_shell_triangles, im.mesh.triangles.size());
+  im.lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  im.hi = -im.lo;
+  for (const auto& v : im.mesh.vertices) {
+    im.lo = im.lo.cwiseMin(v);
+    im.hi = im.hi.cwiseMax(v);
+  }
+
+  im.device = rtcNewDevice("threads=1,verbose=0");
+  if (!im.device) throw std::runtime_error("embree: cannot create a device");
+  rtcSetDeviceErrorFunction(im.device, embreeError, nullptr);
+  rtcSetDeviceMemoryMonitorFunction(im.device, memoryMonitor, &im.embree_bytes);
+  im.scene = rtcNewScene(im.device);
+  rtcSetSceneFlags(im.scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
+  rtcSetSceneBuildQuality(im.scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geom = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                         im.mesh.vertices.size()));
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                            im.mesh.triangles.size()));
+  if (!vb || !ib) throw std::runtime_error("embree: cannot allocate geometry buffers");
+  for (std::size_t i = 0; i < im.mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vb[3 * i + k] = im.mesh.vertices[i][k];
+  for (std::size_t i = 0; i < im.mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(im.mesh.triangles[i][k]);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(im.scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(im.scene);
+  if (rtcGetDeviceError(im.device) != RTC_ERROR_NONE) throw std::runtime_error("embree: scene build failed");
+  return w;
+}
+
+Eigen::Vector3f World::Impl::orientedNormal(unsigned prim) const {
+  const Eigen::Vector3i& t = mesh.triangles[prim];
+  const Eigen::Vector3f& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+  const Eigen::Vector3f n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a).cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a);
+  const float len = n.norm();
+  return len > 0.0f ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ();
+}
+
+bool World::Impl::intersect(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar, float& t,
+                            unsigned& prim, bool shell_only) const {
+  ShellOnlyContext sctx;
+  rtcInitIntersectContext(&sctx.base);
+  if (shell_only && num_shell < mesh.triangles.size()) {
+    sctx.base.filter = shellOnlyFilter;
+    sctx.num_shell = static_cast<unsigned>(num_shell);
+  }
+  RTCIntersectContext& ctx = sctx.base;
+  RTCRayHit rh;
+  rh.ray.org_x = o.x();
+  rh.ray.org_y = o.y();
+  rh.ray.org_z = o.z();
+  rh.ray.dir_x = d.x();
+  rh.ray.dir_y = d.y();
+  rh.ray.dir_z = d.z();
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = tfar;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  t = rh.ray.tfar;
+  prim = rh.hit.primID;
+  return true;
+}
+
+RayHit World::Impl::makeHit(const Ray& ray, float t, unsigned prim) const {
+  RayHit h;
+  h.hit = true;
+  h.range = t;
+  Eigen::Vector3f n = orientedNormal(prim);
+  if (n.dot(ray.dir_W) > 0.0f) n = -n;
+  h.normal_W = n;
+  h.material = mesh.materials[prim];
+  h.triangle = prim;
+  return h;
+}
+
+RayHit World::castRay(const Ray& ray) const {
+  float t = 0.0f;
+  unsigned prim = 0;
+  if (!(ray.max_range > 0.0f) || !ray.origin_W.allFinite() || !ray.dir_W.allFinite() || ray.dir_W.squaredNorm() == 0.0f) return {};
+  if (!impl_->intersect(ray.origin_W, ray.dir_W, 0.0f, ray.max_range, t, prim)) return {};
+  return impl_->makeHit(ray, t, prim);
+}
+
+float World::floorHeight(float x, float y, float z_hint) const {
+  const Impl& im = *impl_;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z_hint)) return nan;
+  // Upwards to the first surface of the shell (props are ignored).
+  float t = 0.0f;
+  unsigned prim = 0;
+  const Eigen::Vector3f o(x, y, z_hint);
+  if (!im.intersect(o, Eigen::Vector3f::UnitZ(), 0.0f, std::max(1.0f, im.hi.z() - z_hint + 1.0f), t, prim, true)) return nan;
+  if (im.orientedNormal(prim).z() > 0.0f) return z_hint + t;  // underside of the floor: z_hint was in the rock below it
+  // A roof seen from the free space: cast down from just under it to the first upward-facing surface.
+  const Eigen::Vector3f top(x, y, z_hint + t - 1e-3f);
+  const float down_range = top.z() - im.lo.z() + 1.0f;
+  float start = 0.0f;
+  for (int it = 0; it < 64; ++it) {
+    if (!im.intersect(top, -Eigen::Vector3f::UnitZ(), start, down_range, t, prim, true)) return nan;
+    if (im.orientedNormal(prim).z() > 0.0f) return top.z() - t;
+    start = t + 1e-4f;  // an overhang facing down: look further
+  }
+  return nan;
+}
+
+bool World::isNavigable(float x, float y, float radius) const {
+  const float z = floorHeight(x, y, 0.0f);
+  if (!std::isfinite(z)) return false;
+  Ray ray;
+  ray.origin_W = Eigen::Vector3f(x, y, z + kAxleHeight);
+  ray.max_range = radius;
+  for (int k = 0; k < kProbeDirections; ++k) {
+    const float a = 2.0f * 3.14159265f * static_cast<float>(k) / kProbeDirections;
+    ray.dir_W = Eigen::Vector3f(std::cos(a), std::sin(a), 0.0f);
+    if (castRay(ray).hit) return false;
+  }
+  return true;
+}
+
+const TriangleMesh& World::mesh() const { return impl_->mesh; }
+Eigen::Vector3f World::boundsMin() const { return impl_->lo; }
+Eigen::Vector3f World::boundsMax() const { return impl_->hi; }
+std::size_t World::numShellTriangles() const { return impl_->num_shell; }
+
+std::size_t World::memoryBytes() const {
+  const TriangleMesh& m = impl_->mesh;
+  const std::size_t mesh_bytes = m.vertices.size() * sizeof(Eigen::Vector3f) + m.triangles.size() * sizeof(Eigen::Vector3i) +
+                                 m.materials.size() * sizeof(Material);
+  return mesh_bytes + static_cast<std::size_t>(std::max<std::int64_t>(0, impl_->embree_bytes.load()));
+}
+
+void World::castRays(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const {
+  hits.resize(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = castRay(rays[i]);
+}
+
+}  // namespace lion::sim

@@ -1,0 +1,41 @@
+#include "lion/sim/world_spec.h"
+
+#include "lion/sim/office.h"
+#include "lion/sim/tiles.h"
+
+namespace lion::sim {
+
+std::string TilesSpec::validate() const {
+  const auto grid = parseTileRows(rows);  // throws with the offending token
+  bool any = false;
+  for (const auto& row : grid)
+    for (const auto& c : row) any = any || c.type != '.';
+  if (!any) return "the tile grid has no tile";
+  if (tunnel_width >= tile_size) return "tunnel_width must be smaller than tile_size";
+  if (room_size > tile_size) return "room_size must not exceed tile_size";
+  if (room_size < tunnel_width) return "room_size must be at least tunnel_width";
+  return "";
+}
+
+std::string MineSpec::validate() const {
+  if (corner_radius > 0.5 * std::min(entry_width, height)) return "corner_radius must be at most half the entry width and height";
+  return "";
+}
+
+std::string OfficeSpec::validate() const {
+  const auto segs = parseOfficeSegments(segments);  // throws with the offending token
+  if (segs.empty()) return "segments must not be empty";
+  if (door_weight + recess_weight + opening_weight + furniture_weight <= 0.0) return "the feature weights must not all be 0";
+  if (room_width < corridor_width) return "room_width must be at least corridor_width";
+  return "";
+}
+
+std::string PropsSpec::validate() const {
+  if (timber_spacing > 0.0 && timber_spacing < 0.5) return "timber_spacing must be 0 (none) or at least 0.5 m";
+  if (box_spacing > 0.0 && box_spacing < 0.5) return "box_spacing must be 0 (none) or at least 0.5 m";
+  return "";
+}
+
+std::string WorldSpec::validate() const { return ""; }
+
+}  // namespace lion::sim
