@@ -6,6 +6,7 @@
 #include "lion/config/field.h"
 #include "lion/config/odometry_config.h"
 #include "lion/config/sensor_config.h"
+#include "lion/config/wio_config.h"
 
 namespace lion {
 
@@ -20,6 +21,7 @@ struct LionConfig : cfg::Section {
   SmootherConfig smoother;
   InitConfig init;
   OdometryConfig odometry;
+  WioConfig wio;
 
   template <class V>
   void visit(V& v) {
@@ -33,6 +35,7 @@ struct LionConfig : cfg::Section {
     v("smoother", smoother);
     v("init", init);
     v("odometry", odometry);
+    v("wio", wio);
   }
 };
 
