@@ -151,6 +151,8 @@ TEST(ImuPropagator, CovarianceMatchesMonteCarlo) {
   const Mat9 Pinv = P.inverse();
   double nees = 0.0;
   for (const auto& e : errs) nees += e.dot(Pinv * e);
+  std::cout << "Monte-Carlo (" << runs << " runs): sample/propagated variance ratios " << (S.diagonal().cwiseQuotient(P.diagonal())).transpose()
+            << ", relative Frobenius error " << (S - P).norm() / P.norm() << ", NEES " << nees / runs << " (expect 9)\n";
   EXPECT_NEAR(nees / runs, 9.0, 0.6);
   // The SE(3) right-perturbation pose covariance rotates the position block into B.
   const Mat3 R = nominal.state().T_W_B.linear();

@@ -240,6 +240,8 @@ TEST(Preintegration, CovarianceMatchesMonteCarlo) {
   const Mat9 Pinv = P.inverse();
   double nees = 0.0;
   for (const auto& e : errs) nees += e.dot(Pinv * e);
+  std::cout << "Monte-Carlo (" << runs << " runs): sample/propagated variance ratios " << (S.diagonal().cwiseQuotient(P.diagonal())).transpose()
+            << ", relative Frobenius error " << (S - P).norm() / P.norm() << ", NEES " << nees / runs << " (expect 9)\n";
   EXPECT_NEAR(nees / runs, 9.0, 0.5);
   // Bias random walk over the interval on the bias block, uncorrelated with the deltas.
   const double T = nominal.deltaTime();
