@@ -210,8 +210,19 @@ SmootherResult FixedLagSmoother::solve() {
   opts.num_threads = config_.num_threads;
   opts.logging_type = ceres::SILENT;
   opts.minimizer_progress_to_stdout = false;
+  // Start close to Gauss-Newton: the weakly observable directions (extrinsic translation,
+  // accelerometer bias) are strongly correlated with others, and Ceres' default initial
+  // damping (radius 1e4) makes LM crawl along them (measured: 11+ iterations per scan
+  // instead of 4-5, same optimum).
+  opts.initial_trust_region_radius = 1e8;
   ceres::Solver::Summary summary;
   ceres::Solve(opts, &problem, &summary);
+  spdlog::debug(
+      "FixedLagSmoother: solve {:.2f} ms (preprocess {:.2f}, residuals {:.2f}, jacobians {:.2f}, linear solver {:.2f}), "
+      "{} iterations, {}",
+      1e3 * summary.total_time_in_seconds, 1e3 * summary.preprocessor_time_in_seconds,
+      1e3 * summary.residual_evaluation_time_in_seconds, 1e3 * summary.jacobian_evaluation_time_in_seconds,
+      1e3 * summary.linear_solver_time_in_seconds, summary.iterations.size(), summary.message);
 
   bool finite = true;
   for (const auto& kf : window_) {

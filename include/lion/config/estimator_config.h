@@ -65,7 +65,7 @@ struct SmootherConfig : cfg::Section {
   int num_threads = 1;
   double lidar_covariance_scale = 1.0;  ///< multiplies the GICP-Hessian covariance
   /// true: states leaving the window are marginalized into a prior (Schur complement);
-  /// false: they are dropped and the oldest remaining state is held fixed (a baseline).
+  /// false: they are dropped and the oldest remaining pose is held fixed (a baseline).
   bool marginalize = true;
   bool compute_covariance = true;       ///< 6x6 covariance of the latest pose after each solve
 
