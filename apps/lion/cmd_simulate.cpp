@@ -1,0 +1,60 @@
+// lion simulate --scenario NAME|FILE.yaml --out DIR [--duration S] [--seed N]:
+// simulates a scenario and writes DIR/<name>.bag, groundtruth.tum, calibration.yaml, world.svg.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "command.h"
+#include "lion/sim/scenario.h"
+#include "lion/sim/sim_output.h"
+#include "lion/sim/simulator.h"
+
+namespace {
+struct SimulateOptions {
+  std::string scenario;
+  std::string out_dir;
+  double duration = 0.0;
+  std::uint64_t seed = 1;
+};
+
+lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
+  auto opts = std::make_shared<SimulateOptions>();
+  auto* sub = app.add_subcommand("simulate", "Simulate a scenario into a ROS bag, ground truth and calibration");
+  sub->add_option("--scenario", opts->scenario,
+                  "Scenario name (looked up in $LION_SCENARIO_DIR, <lion>/../../config/scenarios, ./config/scenarios) "
+                  "or a YAML file")
+      ->required();
+  sub->add_option("--out", opts->out_dir, "Output directory")->required();
+  sub->add_option("--duration", opts->duration, "Simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", opts->seed, "Random seed (world, route, sensor noise)");
+  sub->callback([opts] {
+    std::string path;
+    try {
+      path = lion::sim::findScenario(opts->scenario);
+    } catch (const std::runtime_error& e) {
+      throw lion::cli::CommandFailure(e.what(), 2);
+    }
+    const lion::sim::Scenario scenario = lion::sim::loadScenarioFile(path);
+    lion::sim::SimulatorOptions so;
+    so.seed = opts->seed;
+    so.duration = opts->duration;
+    spdlog::info("simulate: scenario '{}' from {}, seed {}", scenario.name, path, so.seed);
+    // Wall-clock time is only measured for the log line, never written to the outputs.
+    const auto t0 = std::chrono::steady_clock::now();
+    lion::sim::Simulator sim(scenario, so);
+    const auto t1 = std::chrono::steady_clock::now();
+    const lion::sim::SimOutputResult r = lion::sim::writeSimulation(sim, opts->out_dir);
+    const auto t2 = std::chrono::steady_clock::now();
+    const double setup_s = std::chrono::duration<double>(t1 - t0).count();
+    const double run_s = std::chrono::duration<double>(t2 - t1).count();
+    const double pts = r.stats.scans > 0 ? static_cast<double>(r.stats.points) / static_cast<double>(r.stats.scans) : 0.0;
+    std::cout << "scenario " << scenario.name << ": " << r.duration << " s, " << r.path_length << " m, " << r.stats.scans
+              << " scans (" << static_cast<long>(pts) << " points/scan), " << r.stats.imu << " imu, " << r.stats.wheel
+              << " wheel\n"
+              << "setup " << setup_s << " s (world, route, trajectory), simulation+writing " << run_s << " s ("
+              << (run_s > 0 ? r.duration / run_s : 0.0) << "x real time)\n"
+              << "wrote " << r.bag_path << ", " << r.tum_path << ", " << r.calibration_path << ", " << r.svg_path << "\n";
+  });
+});
+}  // namespace

@@ -1,0 +1,24 @@
+# Arch Coal Mine (paper, observability figure): a straight shaft followed by an
+# intersection. In the shaft the geometry does not constrain motion along its axis
+# (kappa(A_tt) > 10), at the 4-way intersection it does (kappa about 4).
+name: arch-coal-mine
+description: straight coal-mine shaft (70 m) into a 4-way intersection and on through it
+duration: 180
+world:
+  kind: tiles
+  tiles:
+    rows: [". . . . S1 . .", "D0 S0 S0 S0 X0 S0 D2", ". . . . S1 . ."]
+    tile_size: 20
+    tunnel_width: 5.5
+    tunnel_height: 2.6
+    arch_radius: 0.5
+route:
+  waypoints: [2, 0, 80, 0, 112, 0]
+  stops: [1, 5]
+robot:
+  cruise_speed: 0.8
+lidar:
+  model: vlp16
+T_B_L:
+  translation: [0.12, 0.0, 0.35]
+  rotation_xyzw: [0.0, 0.0, 0.0, 1.0]

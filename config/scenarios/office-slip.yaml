@@ -1,0 +1,22 @@
+# Office lidar slip (paper, last figure): out and back through an office whose first
+# corridor has a long plain section; scan matching slips along it (about 9 m of error at
+# the return without the observability module).
+name: office-slip
+description: out and back through an office; 50 m featureless corridor section, a corner, a room
+duration: 300
+world:
+  kind: office
+  office:
+    segments: ["room 8", "features 10", "plain 50", "features 8", "left", "features 12", "room 8"]
+    corridor_width: 2.2
+    height: 2.7
+route:
+  waypoints: [2, 0, 76, 0, 76, 18]
+  out_and_back: true
+robot:
+  cruise_speed: 0.9
+lidar:
+  model: vlp16
+T_B_L:
+  translation: [0.12, 0.0, 0.35]
+  rotation_xyzw: [0.0, 0.0, 0.0, 1.0]

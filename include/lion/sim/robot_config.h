@@ -1,0 +1,58 @@
+#pragma once
+/// The simulated ground robot (Husky class, skid-steer): driving limits of the route
+/// follower, body geometry for terrain following, and vibration.
+#include <string>
+
+#include "lion/config/field.h"
+
+namespace lion::sim {
+
+struct RobotConfig : cfg::Section {
+  double cruise_speed = 0.8;        ///< mean driving speed [m/s]
+  double speed_variation = 0.3;     ///< leg speeds uniform in cruise * (1 +- variation)
+  double leg_length = 25.0;         ///< mean length of a constant-speed leg [m]
+  double min_speed = 0.3;           ///< leg speeds are clamped to [min_speed, max_speed] [m/s]
+  double max_speed = 1.5;           ///< [m/s]
+  double corner_speed = 0.4;        ///< speed limit in sharp turns [m/s]
+  double max_accel = 0.5;           ///< [m/s^2]
+  double max_yaw_rate = 0.8;        ///< [rad/s]
+  double max_yaw_accel = 1.5;       ///< [rad/s^2]
+  double lookahead = 1.2;           ///< pure-pursuit carrot distance [m]
+  double heading_gain = 1.5;        ///< yaw rate per rad of heading error [1/s]
+  double wheelbase = 0.512;         ///< front-rear axle distance [m]
+  double track = 0.555;             ///< left-right wheel distance [m]
+  double imu_height = 0.35;         ///< IMU (body B) above the ground contact plane [m]
+  double vibration_z = 0.0015;      ///< vertical vibration amplitude at 1 m/s [m]
+  double vibration_angle = 0.003;   ///< roll/pitch vibration amplitude at 1 m/s [rad]
+  double vibration_min_hz = 3.0;    ///< vibration frequencies are drawn in [min, max] [Hz]
+  double vibration_max_hz = 9.0;    ///< [Hz]
+
+  template <class V>
+  void visit(V& v) {
+    v("cruise_speed", cruise_speed, cfg::range(0.05, 3.0));
+    v("speed_variation", speed_variation, cfg::range(0.0, 0.9));
+    v("leg_length", leg_length, cfg::range(1.0, 1000.0));
+    v("min_speed", min_speed, cfg::range(0.05, 3.0));
+    v("max_speed", max_speed, cfg::range(0.05, 3.0));
+    v("corner_speed", corner_speed, cfg::range(0.05, 3.0));
+    v("max_accel", max_accel, cfg::range(0.05, 5.0));
+    v("max_yaw_rate", max_yaw_rate, cfg::range(0.05, 5.0));
+    v("max_yaw_accel", max_yaw_accel, cfg::range(0.05, 20.0));
+    v("lookahead", lookahead, cfg::range(0.2, 10.0));
+    v("heading_gain", heading_gain, cfg::range(0.1, 20.0));
+    v("wheelbase", wheelbase, cfg::range(0.1, 5.0));
+    v("track", track, cfg::range(0.1, 5.0));
+    v("imu_height", imu_height, cfg::range(0.0, 5.0));
+    v("vibration_z", vibration_z, cfg::range(0.0, 0.05));
+    v("vibration_angle", vibration_angle, cfg::range(0.0, 0.1));
+    v("vibration_min_hz", vibration_min_hz, cfg::range(0.1, 50.0));
+    v("vibration_max_hz", vibration_max_hz, cfg::range(0.1, 50.0));
+  }
+  std::string validate() const {
+    if (max_speed < min_speed) return "max_speed must not be below min_speed";
+    if (vibration_max_hz < vibration_min_hz) return "vibration_max_hz must not be below vibration_min_hz";
+    return "";
+  }
+};
+
+}  // namespace lion::sim

@@ -1,0 +1,46 @@
+#pragma once
+/// Writes a simulation run to a directory (what `lion simulate` produces):
+///   <name>.bag         /velodyne_points (PointCloud2, Velodyne layout: x y z intensity ring time),
+///                      /imu/data (sensor_msgs/Imu), /wheel/odom (nav_msgs/Odometry twist),
+///                      /ground_truth (geometry_msgs/PoseStamped, IMU body in W),
+///                      /tf_static (imu_link -> velodyne, the true T_B_L);
+///   groundtruth.tum    t tx ty tz qx qy qz qw of the IMU body in W, at the ground-truth rate;
+///   calibration.yaml   a full lion config (lion::dumpConfig) with the true T_B_L, the IMU
+///                      noise used, lidar ranges/rate and wheel noise;
+///   world.svg          top view of the world with the driven path.
+/// Everything is a function of the scenario and seed only: same seed, same bytes.
+#include <string>
+
+#include "lion/config/lion_config.h"
+#include "lion/sim/simulator.h"
+
+namespace lion::sim {
+
+/// Topic and frame names of the bag.
+struct SimOutputNames {
+  std::string imu_topic = "/imu/data";
+  std::string lidar_topic = "/velodyne_points";
+  std::string wheel_topic = "/wheel/odom";
+  std::string ground_truth_topic = "/ground_truth";
+  std::string world = "world";        ///< W (ground truth)
+  std::string imu = "imu_link";       ///< B
+  std::string lidar = "velodyne";     ///< L
+  std::string odom = "odom";          ///< wheel odometry parent
+  std::string base = "base_link";     ///< wheel odometry child (aligned with B)
+};
+
+struct SimOutputResult {
+  std::string bag_path, tum_path, calibration_path, svg_path;
+  SimulatorStats stats;
+  double path_length = 0.0;           ///< [m] driven in the simulated window
+  double duration = 0.0;              ///< [s]
+};
+
+/// The lion config matching the simulated sensors (truth of T_B_L and the IMU noise).
+LionConfig calibrationConfig(const Simulator& sim);
+
+/// Runs the simulator to the end and writes the files into out_dir (created if needed).
+/// Throws std::runtime_error / BagError when a file cannot be written.
+SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, const SimOutputNames& names = {});
+
+}  // namespace lion::sim

@@ -1,0 +1,38 @@
+#pragma once
+/// Terrain following: lifts the planar motion onto the world's floor. Height, pitch and
+/// roll come from the floor under the four wheels (World::floorHeight, smoothed over the
+/// tyre contact), plus speed-proportional vibration at a few Hz; the result is the C2
+/// ground-truth spline of the IMU body B.
+///
+/// Frames: M is the world mesh frame (what world.h calls W: z up, floor near z = 0);
+/// W is the odometry frame: gravity-aligned, origin at the IMU's start position, x along
+/// the start heading. T_W_B(t_start) therefore has zero position and yaw; its roll and
+/// pitch are those of the floor at the start (zero on a flat floor).
+#include <Eigen/Core>
+#include <vector>
+
+#include "lion/sim/planar_motion.h"
+#include "lion/sim/robot_config.h"
+#include "lion/sim/spline_trajectory.h"
+
+namespace lion::sim {
+
+class World;
+class Rng;
+
+struct GroundTruthTrajectory {
+  SplineTrajectory spline;                  ///< T_W_B(t), v_W, a_W, omega_B
+  Pose T_M_W = Pose::Identity();            ///< odometry frame W in the mesh frame M
+  double start_time = 0.0;                  ///< [s]
+  double end_time = 0.0;                    ///< [s]
+  double path_length = 0.0;                 ///< driven distance [m]
+  std::vector<Eigen::Vector2d> path_xy_M;   ///< driven path in M, one point every 0.5 s (for pictures)
+  std::size_t missing_floor = 0;            ///< floor queries that found no floor (height held)
+  Pose T_M_B(double t) const { return T_M_W * spline.pose(t); }
+};
+
+/// `world` may be null: a flat floor at z = 0.
+GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* world, const RobotConfig& robot,
+                                    double t_start, Rng& rng);
+
+}  // namespace lion::sim

@@ -1,0 +1,144 @@
+#include "lion/sim/lidar_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace lion::sim {
+namespace {
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+/// Distance along the ray to the entry into the box, or a negative value when it misses.
+double rayBoxEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  double t0 = 0.0, t1 = 1e30;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (o[i] < lo[i] || o[i] > hi[i]) return -1.0;
+      continue;
+    }
+    double a = (lo[i] - o[i]) / d[i], b = (hi[i] - o[i]) / d[i];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return -1.0;
+  }
+  return t0;
+}
+}  // namespace
+
+LidarModel::LidarModel(const LidarModelConfig& config, const Pose& T_B_L, std::uint64_t seed, double t_start)
+    : config_(config), spec_(lidarSpec(config.model, config.rate)), T_B_L_(T_B_L), rng_(deriveSeed(seed, "lidar")) {
+  max_range_ = config_.max_range > 0.0 ? config_.max_range : spec_.max_range;
+  t_ref_ = t_start;
+  phase_ = rng_.uniform(0.0, spec_.firing_period);
+  r0_ = rng_.uniform();
+  rev_rate_ = config_.rate * (1.0 + rng_.normal(config_.rate_error_sigma));
+  if (config_.mask_body) {
+    const Vec3 o = T_B_L_.translation();
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) {
+      inside = inside && o[i] > config_.body_min[static_cast<std::size_t>(i)] && o[i] < config_.body_max[static_cast<std::size_t>(i)];
+    }
+    if (inside) throw std::invalid_argument("lidar: the lidar origin (T_B_L) lies inside the robot body box; move body_min/body_max or set mask_body: false");
+  }
+}
+
+long long LidarModel::firstColumnOf(long long sweep) const {
+  const double denom = rev_rate_ * spec_.firing_period;
+  long long k = static_cast<long long>(std::ceil((static_cast<double>(sweep) - r0_ - rev_rate_ * phase_) / denom));
+  while (k > 0 && revolutions(k - 1) >= static_cast<double>(sweep)) --k;
+  while (revolutions(k) < static_cast<double>(sweep)) ++k;
+  return k;
+}
+
+double LidarModel::nextStamp() const { return firingTime(firstColumnOf(sweep_)); }
+double LidarModel::nextSweepEnd() const { return firingTime(firstColumnOf(sweep_ + 1) - 1); }
+
+LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(double)>& T_M_B) {
+  const long long k_begin = firstColumnOf(sweep_), k_end = firstColumnOf(sweep_ + 1);
+  ++sweep_;
+  const std::size_t n_rings = spec_.elevations.size();
+  const std::size_t n_cols = static_cast<std::size_t>(k_end - k_begin);
+  const bool noisy = !config_.noiseless;
+  LidarScan scan;
+  scan.stamp = firingTime(k_begin);
+  scan.time_source = PointTimeSource::kMeasured;
+
+  // Nominal beam directions in L of every ray (the reported direction), and the rays cast
+  // in M (jittered direction, from the lidar pose at the column's firing time).
+  std::vector<Eigen::Vector3f> dir_L(n_cols * n_rings);
+  std::vector<float> col_dt(n_cols);
+  rays_.resize(n_cols * n_rings);
+  const Mat3 R_B_L = T_B_L_.linear();
+  for (std::size_t c = 0; c < n_cols; ++c) {
+    const long long k = k_begin + static_cast<long long>(c);
+    const double t = firingTime(k);
+    col_dt[c] = static_cast<float>(t - scan.stamp);
+    const double rev = revolutions(k);
+    const double az = kTwoPi * (rev - std::floor(rev));  // encoder angle, clockwise from x_L
+    const Pose T_M_L = T_M_B(t) * T_B_L_;
+    const Eigen::Vector3f origin = T_M_L.translation().cast<float>();
+    const Mat3 R_M_L = T_M_L.linear();
+    for (std::size_t r = 0; r < n_rings; ++r) {
+      const double el = spec_.elevations[r];
+      const std::size_t i = c * n_rings + r;
+      dir_L[i] = Eigen::Vector3f(static_cast<float>(std::cos(el) * std::cos(az)), static_cast<float>(-std::cos(el) * std::sin(az)),
+                                 static_cast<float>(std::sin(el)));
+      double az_j = az, el_j = el;
+      if (noisy && config_.beam_jitter > 0.0) {
+        az_j += rng_.normal(config_.beam_jitter);
+        el_j += rng_.normal(config_.beam_jitter);
+      }
+      const Vec3 d_L(std::cos(el_j) * std::cos(az_j), -std::cos(el_j) * std::sin(az_j), std::sin(el_j));
+      Ray& ray = rays_[i];
+      ray.origin_W = origin;
+      ray.dir_W = (R_M_L * d_L).normalized().cast<float>();
+      ray.max_range = static_cast<float>(max_range_);
+    }
+  }
+  world.castRays(rays_, hits_);
+  rays_cast_ += rays_.size();
+
+  const Vec3 body_lo(config_.body_min[0], config_.body_min[1], config_.body_min[2]);
+  const Vec3 body_hi(config_.body_max[0], config_.body_max[1], config_.body_max[2]);
+  const Vec3 o_B = T_B_L_.translation();
+  scan.points.reserve(rays_.size());
+  for (std::size_t i = 0; i < rays_.size(); ++i) {
+    const RayHit& h = hits_[i];
+    // Random draws happen for every ray, hit or not, so one ray's outcome never shifts the
+    // noise of the others (stable output under small world changes).
+    const double u_drop = rng_.uniform();
+    const double n_range = rng_.normal();
+    const double n_int = rng_.normal();
+    if (!h.hit) continue;
+    const double range = h.range;
+    if (range < config_.min_range || range > max_range_) continue;
+    if (config_.mask_body) {
+      const Vec3 d_B = R_B_L * dir_L[i].cast<double>();
+      const double entry = rayBoxEntry(o_B, d_B, body_lo, body_hi);
+      if (entry >= 0.0 && entry < range) continue;
+    }
+    const double cos_inc = std::clamp(static_cast<double>(-h.normal_W.dot(rays_[i].dir_W)), 0.0, 1.0);
+    const double refl = reflectivity(h.material);
+    const double detect = max_range_ * std::sqrt(std::min(1.0, refl * cos_inc / config_.detection_reflectivity));
+    double p_keep = range <= 0.85 * detect ? 1.0 : range >= detect ? 0.0 : (detect - range) / (0.15 * detect);
+    if (noisy) {
+      p_keep *= 1.0 - config_.dropout;
+      if (u_drop >= p_keep) continue;
+    } else if (p_keep < 0.5) {
+      continue;
+    }
+    const double r_meas = noisy ? range + config_.range_noise * n_range : range;
+    if (r_meas <= 0.0) continue;
+    LidarPoint p;
+    p.p_L = dir_L[i] * static_cast<float>(r_meas);
+    p.dt = col_dt[i / n_rings];
+    p.ring = static_cast<std::uint16_t>(i % n_rings);
+    const double intensity = 100.0 * refl * (0.3 + 0.7 * cos_inc) + (noisy ? 1.5 * n_int : 0.0);
+    p.intensity = static_cast<float>(std::clamp(intensity, 0.0, 255.0));
+    scan.points.push_back(p);
+  }
+  return scan;
+}
+
+}  // namespace lion::sim

@@ -1,0 +1,53 @@
+// Lidar presets and material reflectivities.
+#include <cmath>
+#include <stdexcept>
+
+#include "lion/sim/lidar_model.h"
+
+namespace lion::sim {
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+}
+
+std::string LidarModelConfig::validate() const {
+  for (int i = 0; i < 3; ++i) {
+    if (body_max[static_cast<std::size_t>(i)] <= body_min[static_cast<std::size_t>(i)]) return "body_max must exceed body_min on every axis";
+  }
+  if (max_range > 0.0 && max_range <= min_range) return "max_range must be larger than min_range";
+  return "";
+}
+
+LidarSpec lidarSpec(const std::string& model, double rate) {
+  LidarSpec s;
+  s.name = model;
+  if (model == "vlp16") {
+    // 16 rings, -15..+15 deg every 2 deg; one firing cycle (16 lasers) every 55.296 us:
+    // 0.199 deg azimuth step at 10 Hz.
+    for (int i = 0; i < 16; ++i) s.elevations.push_back((-15.0 + 2.0 * i) * kDeg);
+    s.firing_period = 55.296e-6;
+    s.max_range = 100.0;
+  } else if (model == "os1-64") {
+    // Ouster OS1-64 (gen 1): 64 rings evenly over 33.2 deg, 1024 columns per revolution.
+    for (int i = 0; i < 64; ++i) s.elevations.push_back((-16.6 + 33.2 * i / 63.0) * kDeg);
+    s.firing_period = 1.0 / (1024.0 * rate);
+    s.max_range = 120.0;
+  } else {
+    throw std::invalid_argument("unknown lidar model '" + model + "' (vlp16 | os1-64)");
+  }
+  return s;
+}
+
+double reflectivity(Material m) {
+  switch (m) {
+    case Material::kRock: return 0.25;
+    case Material::kFloor: return 0.2;
+    case Material::kConcrete: return 0.35;
+    case Material::kWall: return 0.6;
+    case Material::kMetal: return 0.7;
+    case Material::kWood: return 0.45;
+    case Material::kGlass: return 0.08;
+  }
+  return 0.25;
+}
+
+}  // namespace lion::sim

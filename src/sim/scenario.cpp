@@ -1,0 +1,82 @@
+#include "lion/sim/scenario.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "lion/config/yaml_io.h"
+
+namespace lion::sim {
+
+std::string Scenario::validate() const {
+  if (name.empty()) return "name must not be empty";
+  for (char c : name) {
+    if (c == '/' || c == '\\' || c == ' ') return "name must be usable as a file name (no '/', '\\' or spaces)";
+  }
+  return "";
+}
+
+Scenario loadScenarioString(const std::string& yaml) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("<root>", std::string("invalid YAML: ") + e.what());
+  }
+  Scenario s;
+  cfg::readSection(node, s);
+  return s;
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("<file>", "cannot open scenario file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return loadScenarioString(ss.str());
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    throw ConfigError(e.key(), what.substr(what.find(": ") + 2) + " (in " + path + ")");
+  }
+}
+
+std::string dumpScenario(const Scenario& scenario) { return cfg::dumpSection(scenario); }
+
+std::vector<std::string> scenarioSearchPath(const std::vector<std::string>& extra) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("LION_SCENARIO_DIR"); env != nullptr && *env != '\0') dirs.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path dir = exe.parent_path();
+    dirs.push_back((dir / ".." / ".." / "config" / "scenarios").lexically_normal().string());
+    dirs.push_back((dir / ".." / "config" / "scenarios").lexically_normal().string());
+  }
+  dirs.emplace_back("config/scenarios");
+  dirs.insert(dirs.end(), extra.begin(), extra.end());
+  return dirs;
+}
+
+std::string findScenario(const std::string& name_or_path, const std::vector<std::string>& extra_dirs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
+  const bool looks_like_path = name_or_path.find('/') != std::string::npos ||
+                               (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml");
+  if (looks_like_path) throw std::runtime_error("scenario file '" + name_or_path + "' does not exist");
+  std::string tried;
+  for (const std::string& dir : scenarioSearchPath(extra_dirs)) {
+    const fs::path p = fs::path(dir) / (name_or_path + ".yaml");
+    if (fs::is_regular_file(p, ec)) return p.string();
+    tried += "\n  " + dir;
+  }
+  throw std::runtime_error("no scenario named '" + name_or_path + "'; looked for " + name_or_path + ".yaml in:" + tried);
+}
+
+}  // namespace lion::sim

@@ -1,0 +1,127 @@
+#include "lion/sim/terrain_follower.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "lion/sim/random.h"
+#include "lion/sim/world.h"
+
+namespace lion::sim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kTerrainStride = 5;  ///< terrain sampled every 5 planar samples (20 Hz)
+
+struct TerrainSample {
+  double z = 0.0, pitch = 0.0, roll = 0.0;
+};
+
+/// Catmull-Rom interpolation between b and c (a, d the outer neighbours), u in [0, 1].
+double catmullRom(double a, double b, double c, double d, double u) {
+  return b + 0.5 * u * (c - a + u * (2.0 * a - 5.0 * b + 4.0 * c - d + u * (3.0 * (b - c) + d - a)));
+}
+
+struct Vibration {
+  std::array<double, 2> f{}, phase{};
+  double eval(double t) const {
+    return 0.6 * std::sin(2.0 * kPi * f[0] * t + phase[0]) + 0.4 * std::sin(2.0 * kPi * f[1] * t + phase[1]);
+  }
+};
+
+Vibration makeVibration(const RobotConfig& robot, Rng& rng) {
+  Vibration v;
+  for (int i = 0; i < 2; ++i) {
+    v.f[static_cast<std::size_t>(i)] = rng.uniform(robot.vibration_min_hz, robot.vibration_max_hz);
+    v.phase[static_cast<std::size_t>(i)] = rng.uniform(0.0, 2.0 * kPi);
+  }
+  return v;
+}
+}  // namespace
+
+GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* world, const RobotConfig& robot,
+                                    double t_start, Rng& rng) {
+  GroundTruthTrajectory gt;
+  const auto& ps = motion.samples;
+  const std::size_t n = ps.size();
+
+  // 1. Floor under the wheels at 20 Hz: each wheel's height is the mean over its contact
+  //    patch (three points along the heading), which also smooths the mesh facets.
+  std::vector<TerrainSample> terrain;
+  double z_ground = 0.0;
+  const double half_l = 0.5 * robot.wheelbase, half_w = 0.5 * robot.track;
+  for (std::size_t i = 0; i < n; i += kTerrainStride) {
+    const PlanarSample& s = ps[i];
+    const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+    std::array<double, 4> h{};  // front-left, front-right, rear-left, rear-right
+    const double fx[4] = {half_l, half_l, -half_l, -half_l};
+    const double fy[4] = {half_w, -half_w, half_w, -half_w};
+    for (int w = 0; w < 4; ++w) {
+      double sum = 0.0;
+      int cnt = 0;
+      for (double off : {-0.08, 0.0, 0.08}) {
+        const double bx = fx[w] + off, by = fy[w];
+        const double x = s.x + c * bx - sn * by, y = s.y + sn * bx + c * by;
+        float z = 0.0f;
+        if (world != nullptr) z = world->floorHeight(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z_ground + 0.5));
+        if (std::isfinite(z)) {
+          sum += z;
+          ++cnt;
+        } else {
+          ++gt.missing_floor;
+        }
+      }
+      h[static_cast<std::size_t>(w)] = cnt > 0 ? sum / cnt : z_ground;
+    }
+    TerrainSample t;
+    t.z = 0.25 * (h[0] + h[1] + h[2] + h[3]);
+    t.pitch = std::atan2(0.5 * (h[2] + h[3]) - 0.5 * (h[0] + h[1]), robot.wheelbase);  // nose down positive
+    t.roll = std::atan2(0.5 * (h[0] + h[2]) - 0.5 * (h[1] + h[3]), robot.track);      // left up positive
+    z_ground = t.z;
+    terrain.push_back(t);
+  }
+  if (gt.missing_floor > 0) {
+    spdlog::warn("terrain follower: {} floor queries found no floor; the last height was held", gt.missing_floor);
+  }
+
+  // 2. Control points at the planar samples: terrain interpolated, vibration added, and
+  //    the IMU lifted above the contact plane along the body z axis.
+  const Vibration vz = makeVibration(robot, rng), vp = makeVibration(robot, rng), vr = makeVibration(robot, rng);
+  std::vector<Vec6> control(n);
+  const auto terrainAt = [&](long k) { return terrain[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(terrain.size()) - 1))]; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const long k = static_cast<long>(i / kTerrainStride);
+    const double u = static_cast<double>(i % kTerrainStride) / kTerrainStride;
+    const TerrainSample a = terrainAt(k - 1), b = terrainAt(k), c = terrainAt(k + 1), d = terrainAt(k + 2);
+    const double t = motion.dt * static_cast<double>(i);
+    const double amp = std::min(std::abs(ps[i].v), 1.5);  // vibration grows with speed
+    const double pitch = catmullRom(a.pitch, b.pitch, c.pitch, d.pitch, u) + robot.vibration_angle * amp * vp.eval(t);
+    const double roll = catmullRom(a.roll, b.roll, c.roll, d.roll, u) + robot.vibration_angle * amp * vr.eval(t);
+    const double zc = catmullRom(a.z, b.z, c.z, d.z, u) + robot.vibration_z * amp * vz.eval(t);
+    const Vec3 up = SplineTrajectory::eulerToRotation(ps[i].yaw, pitch, roll).col(2);
+    const Vec3 p = Vec3(ps[i].x, ps[i].y, zc) + robot.imu_height * up;
+    control[i] << p.x(), p.y(), p.z(), ps[i].yaw, pitch, roll;
+  }
+
+  // 3. Odometry frame W at the start pose (position and yaw; gravity stays along -z).
+  const Vec6 c0 = control.front();
+  gt.T_M_W = makePose(SplineTrajectory::eulerToRotation(c0[3], 0.0, 0.0), c0.head<3>());
+  const double cy = std::cos(c0[3]), sy = std::sin(c0[3]);
+  for (Vec6& c : control) {
+    const double dx = c[0] - c0[0], dy = c[1] - c0[1];
+    c[0] = cy * dx + sy * dy;
+    c[1] = -sy * dx + cy * dy;
+    c[2] -= c0[2];
+    c[3] -= c0[3];
+  }
+  gt.spline = SplineTrajectory(t_start, motion.dt, std::move(control));
+  gt.start_time = t_start;
+  gt.end_time = gt.spline.endTime();
+  gt.path_length = motion.driven_length;
+  for (std::size_t i = 0; i < n; i += 50) gt.path_xy_M.emplace_back(ps[i].x, ps[i].y);
+  gt.path_xy_M.emplace_back(ps.back().x, ps.back().y);
+  return gt;
+}
+
+}  // namespace lion::sim
