@@ -16,6 +16,7 @@ void openBagForReading(rosbag::Bag& bag, const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw BagError("bag '" + path + "': file not found");
   if (!std::filesystem::is_regular_file(path, ec)) throw BagError("bag '" + path + "': not a regular file");
+  checkBagIntegrity(path);
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException& e) {

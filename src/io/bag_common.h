@@ -15,7 +15,10 @@
 
 namespace lion::detail {
 
-/// Opens `path` for reading; throws BagError naming the file (missing, not a bag, truncated).
+/// Checks the record framing of a bag v2.0 file (see bag_integrity.cpp); throws BagError.
+void checkBagIntegrity(const std::string& path);
+
+/// Opens `path` for reading (after checkBagIntegrity); throws BagError naming the file (missing, not a bag, truncated).
 void openBagForReading(rosbag::Bag& bag, const std::string& path);
 
 /// The serialized bytes of one message (throws on a record that cannot be read).
