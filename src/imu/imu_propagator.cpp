@@ -30,19 +30,18 @@ const char* toString(PropagateStatus s) {
   return "?";
 }
 
-ImuPropagator::ImuPropagator(const ImuPropagatorOptions& options) : options_(options), pre_(options.noise, ImuBias{}) {
+ImuPropagator::ImuPropagator(const ImuPropagatorOptions& options) : options_(options) {
   const std::string msg = options_.validate();
   if (!msg.empty()) throw std::invalid_argument("ImuPropagatorOptions: " + msg);
 }
 
 void ImuPropagator::reset(const NavState& state, const ImuBias& bias, const Mat9& covariance,
                           const std::optional<ImuSample>& sample_before) {
-  start_ = state;
+  start_t_ = state.t;
   state_ = state;
   bias_ = bias;
-  cov_start_ = 0.5 * (covariance + covariance.transpose());
-  cov_ = cov_start_;
-  pre_.reset(bias);
+  cov_ = 0.5 * (covariance + covariance.transpose());
+  steps_ = 0;
   last_.reset();
   if (sample_before && finiteSample(*sample_before) && sample_before->t <= state.t) last_ = sample_before;
   if (last_) omega_B_ = last_->omega_B - bias.gyro;
@@ -64,22 +63,20 @@ PropagateStatus ImuPropagator::propagate(const ImuSample& s) {
     acc = mid.acc_B;
     omega = mid.omega_B;
   }
-  pre_.integrate(acc, omega, dt);
-  state_ = pre_.predict(start_, bias_, options_.g_W);
-  state_.t = s.t;  // exact sample time (no accumulated rounding of the summed dt)
-
-  // Covariance: F (start error -> current error) and G (pre-integration error -> W).
-  const Mat3 R0 = start_.T_W_B.linear();
-  const double T = pre_.deltaTime();
-  Mat9 F = Mat9::Identity();
-  F.block<3, 3>(0, 0) = pre_.deltaR().transpose();
-  F.block<3, 3>(3, 0) = -R0 * hat(pre_.deltaV());
-  F.block<3, 3>(6, 0) = -R0 * hat(pre_.deltaP());
-  F.block<3, 3>(6, 3) = T * Mat3::Identity();
-  Mat9 G = Mat9::Identity();
-  G.block<3, 3>(3, 3) = R0;
-  G.block<3, 3>(6, 6) = R0;
-  cov_ = F * cov_start_ * F.transpose() + G * pre_.covariance().topLeftCorner<9, 9>() * G.transpose();
+  const Vec3 a = acc - bias_.acc;
+  const Vec3 w = omega - bias_.gyro;
+  const Mat3 R = state_.T_W_B.linear();
+  const PreintegrationStepTerms terms = preintegrationStepTerms(R, w, dt);
+  const double qa = options_.noise.accel_noise_density * options_.noise.accel_noise_density / dt;
+  const double qg = options_.noise.gyro_noise_density * options_.noise.gyro_noise_density / dt;
+  propagateStepCovariance(cov_, terms, a, dt, qa, qg);
+  const Vec3 acc_W = terms.R_mid * a + options_.g_W;
+  state_.T_W_B.translation() += dt * state_.v_W + 0.5 * dt * dt * acc_W;
+  state_.v_W += dt * acc_W;
+  Mat3 R_next = R * terms.dR_inc;
+  if (++steps_ % 256 == 0) R_next = Quat(R_next).normalized().toRotationMatrix();
+  state_.T_W_B.linear() = R_next;
+  state_.t = s.t;
 
   omega_B_ = s.omega_B - bias_.gyro;
   last_ = s;

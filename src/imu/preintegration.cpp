@@ -29,7 +29,7 @@ void Preintegration::integrate(const Vec3& acc_B, const Vec3& omega_B, double dt
   const Vec3 a = acc_B - bias_lin_.acc;
   const Vec3 w = omega_B - bias_lin_.gyro;
   const double dt2 = dt * dt;
-  const PreintegrationStepJacobians J = preintegrationStepJacobians(dR_, a, w, dt);
+  const PreintegrationStepTerms J = preintegrationStepTerms(dR_, w, dt);
 
   // First-order bias Jacobians (Forster App. B, for the mid-step rotation Rm), updated with
   // the quantities before the step. d(Rm a)/d bg = -Rm hat(a) M with
@@ -45,15 +45,15 @@ void Preintegration::integrate(const Vec3& acc_B, const Vec3& omega_B, double dt
   // 9x9 covariance with the discrete noise density^2 / dt.
   const double qa = noise_.accel_noise_density * noise_.accel_noise_density / dt;
   const double qg = noise_.gyro_noise_density * noise_.gyro_noise_density / dt;
-  const Mat9 P = cov_.topLeftCorner<9, 9>();
-  cov_.topLeftCorner<9, 9>() = J.A * P * J.A.transpose() + qa * J.B_acc * J.B_acc.transpose() +
-                               qg * J.B_gyro * J.B_gyro.transpose();
+  Mat9 P = cov_.topLeftCorner<9, 9>();
+  propagateStepCovariance(P, J, a, dt, qa, qg);
+  cov_.topLeftCorner<9, 9>() = P;
 
-  DeltaState d{dR_, dV_, dP_};
-  preintegrationStep(d, a, w, dt);
-  dR_ = d.R;
-  dV_ = d.v;
-  dP_ = d.p;
+  // The step (preintegrationStep(), with the rotations already at hand).
+  const Vec3 Rm_a = J.R_mid * a;
+  dP_ += dt * dV_ + 0.5 * dt2 * Rm_a;
+  dV_ += dt * Rm_a;
+  dR_ = dR_ * J.dR_inc;
   if (++steps_ % kOrthonormalizeEvery == 0) dR_ = Quat(dR_).normalized().toRotationMatrix();
 
   dt_ += dt;

@@ -274,3 +274,31 @@ TEST(Preintegration, InvalidIntervalsAreIgnoredAndResetRestarts) {
 
 }  // namespace
 }  // namespace lion
+
+namespace lion {
+namespace {
+
+// The structured covariance step equals the dense A P A^T + qa B_acc B_acc^T + qg B_gyro B_gyro^T.
+TEST(PreintegrationStep, StructuredCovarianceEqualsDenseFormula) {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> n01;
+  for (int trial = 0; trial < 5; ++trial) {
+    Mat9 L;
+    for (int r = 0; r < 9; ++r)
+      for (int c = 0; c < 9; ++c) L(r, c) = n01(rng);
+    const Mat9 P0 = L * L.transpose();
+    const Mat3 R = expSO3(Vec3(n01(rng), n01(rng), n01(rng)));
+    const Vec3 a(3 * n01(rng), 3 * n01(rng), 9.81 + n01(rng)), w(n01(rng), n01(rng), n01(rng));
+    const double dt = 0.01, qa = 0.3, qg = 0.05;
+    const PreintegrationStepJacobians J = preintegrationStepJacobians(R, a, w, dt);
+    const Mat9 dense = J.A * P0 * J.A.transpose() + qa * J.B_acc * J.B_acc.transpose() +
+                       qg * J.B_gyro * J.B_gyro.transpose();
+    Mat9 P = P0;
+    propagateStepCovariance(P, preintegrationStepTerms(R, w, dt), a, dt, qa, qg);
+    EXPECT_LT((P - dense).norm(), 1e-12 * dense.norm()) << "trial " << trial;
+    EXPECT_EQ((P - P.transpose()).norm(), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace lion

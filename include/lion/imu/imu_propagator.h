@@ -2,11 +2,11 @@
 /// IMU-rate state propagation: from a (smoothed) NavState, bias and covariance, one output
 /// per IMU sample, causal (an output at t_k uses samples up to t_k only).
 ///
-/// Internally the propagator pre-integrates from its start state (Preintegration, so the
-/// kinematics and noise model are the same as the smoother's IMU factor) and predicts:
-///   x_k = predict(x_0, Delta_0k),  P_k = F P_0 F^T + G Sigma_0k G^T
-/// with F = d x_k / d x_0 and G = blockdiag(I, R_0, R_0) mapping the pre-integration
-/// covariance Sigma_0k into W.
+/// Each sample applies one step of the pre-integration scheme (preintegration_step.h: the
+/// mid-step rotation quadrature, the same kinematics and noise model as the smoother's IMU
+/// factor) to the navigation state in W, with gravity added to the rotated specific force,
+/// and propagates the covariance with that step's A and B (the error dynamics of the
+/// navigation state in W are those of the deltas with R = R_W_B).
 ///
 /// Covariance convention (9x9, "native"): [dphi, dv, dp] with R_true = R Exp(dphi)
 /// (right perturbation, body frame), v_true = v_W + dv, p_true = p_W + dp (both in W).
@@ -73,7 +73,7 @@ class ImuPropagator {
   /// Bias-corrected angular rate of the latest sample [rad/s].
   const Vec3& omegaB() const { return omega_B_; }
   /// Time since the last reset() [s].
-  double horizon() const { return pre_.deltaTime(); }
+  double horizon() const { return state_.t - start_t_; }
 
   /// The latest state as an odometry output (covariance: poseCovarianceSE3(), health kOk).
   OdometryOutput output() const;
@@ -81,11 +81,10 @@ class ImuPropagator {
  private:
   ImuPropagatorOptions options_;
   bool initialized_ = false;
-  NavState start_;
+  double start_t_ = 0.0;
   ImuBias bias_;
-  Mat9 cov_start_ = Mat9::Zero();
-  Preintegration pre_;
   NavState state_;
+  long steps_ = 0;  ///< for the periodic re-orthonormalization of the rotation
   Mat9 cov_ = Mat9::Zero();
   Vec3 omega_B_ = Vec3::Zero();
   std::optional<ImuSample> last_;  ///< newest sample at or before state_.t

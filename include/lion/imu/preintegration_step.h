@@ -45,6 +45,21 @@ struct PreintegrationStepJacobians {
   Mat3 Jr_half = Mat3::Identity(); ///< Jr(w dt / 2)
 };
 
+/// The rotations of one step from rotation R with rate omega over dt (shared by the update,
+/// its Jacobians and the covariance propagation).
+struct PreintegrationStepTerms {
+  Mat3 dR_inc, Jr_inc;    ///< Exp(w dt), Jr(w dt)
+  Mat3 dR_half, Jr_half;  ///< Exp(w dt/2), Jr(w dt/2)
+  Mat3 R_mid;             ///< R Exp(w dt/2)
+};
+PreintegrationStepTerms preintegrationStepTerms(const Mat3& R, const Vec3& omega, double dt);
+
+/// P <- A P A^T + qa B_acc B_acc^T + qg B_gyro B_gyro^T for the step (qa, qg: discrete
+/// measurement variances, density^2 / dt), exploiting the block structure of A and B
+/// (about 1/5 of the dense cost); symmetric result.
+void propagateStepCovariance(Mat9& P, const PreintegrationStepTerms& terms, const Vec3& acc, double dt, double qa,
+                             double qg);
+
 /// Applies one step in place (the update equations above).
 void preintegrationStep(DeltaState& d, const Vec3& acc, const Vec3& omega, double dt);
 
