@@ -2,6 +2,9 @@
 /// On-manifold IMU pre-integration (Forster et al., "On-Manifold Preintegration for
 /// Real-Time Visual-Inertial Odometry", TRO 2017), with first-order bias Jacobians and the
 /// bias random walk in a combined 15-dimensional covariance.
+/// Each integrate() step rotates the specific force with the mid-step rotation (second-order
+/// quadrature, see preintegration_step.h); bias Jacobians and covariance are those of that
+/// scheme. Invalid steps (dt <= 0, NaN/Inf) are logged and ignored.
 ///
 /// Tangent ordering of the 15-vector everywhere: [dphi (0-2), dv (3-5), dp (6-8),
 /// dba (9-11), dbg (12-14)].
