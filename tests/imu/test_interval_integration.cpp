@@ -85,3 +85,44 @@ TEST(IntervalIntegration, EdgesAndEmptyInput) {
 
 }  // namespace
 }  // namespace lion
+
+namespace lion {
+namespace {
+
+TEST(IntervalIntegration, DuplicateAndOutOfOrderSamplesNeverIntegrateBackwards) {
+  const test::AnalyticTrajectory traj;
+  auto samples = traj.samples(0.0, 1.0, 0.005);
+  Preintegration clean(ImuNoise{}, ImuBias{});
+  integrateInterval(clean, samples.begin(), samples.end(), 0.1013, 0.9021);
+  samples.insert(samples.begin() + 50, samples[50]);  // duplicate at t = 0.25
+  ImuSample late = samples[80];
+  late.t = 0.3;  // out of order, between t = 0.395 and 0.4
+  samples.insert(samples.begin() + 81, late);
+  Preintegration pre(ImuNoise{}, ImuBias{});
+  integrateInterval(pre, samples.begin(), samples.end(), 0.1013, 0.9021);
+  EXPECT_NEAR(pre.deltaTime(), 0.9021 - 0.1013, 1e-12);
+  EXPECT_TRUE(pre.deltaP().allFinite() && pre.covariance().allFinite());
+  // The duplicate changes nothing; the stray sample only perturbs its neighbourhood.
+  EXPECT_LT((pre.deltaV() - clean.deltaV()).norm(), 1e-3);
+}
+
+TEST(ImuPropagatorLongRun, RotationStaysOrthonormalAndMatchesTheClosedForm) {
+  // Constant rate about a fixed axis for 10 minutes at 200 Hz: R(T) = Exp(w T) exactly.
+  ImuPropagator prop;
+  NavState x;
+  prop.reset(x, ImuBias{}, Mat9::Zero());
+  const Vec3 w(0.3, -0.2, 0.5);
+  const int n = 120000;
+  for (int k = 1; k <= n; ++k) {
+    const Vec3 f = Vec3(0, 0, 9.81);  // any specific force: the rotation does not depend on it
+    prop.propagate(ImuSample{k * 0.005, f, w});
+  }
+  const Mat3 R = prop.state().T_W_B.linear();
+  EXPECT_LT((R.transpose() * R - Mat3::Identity()).norm(), 1e-13);
+  EXPECT_LT(rotationAngleBetween(R, expSO3(w * (n * 0.005))), 1e-9);
+  EXPECT_TRUE(prop.covariance().allFinite());
+  EXPECT_NEAR(prop.horizon(), n * 0.005, 1e-9);
+}
+
+}  // namespace
+}  // namespace lion

@@ -15,25 +15,25 @@
 namespace lion {
 
 /// Integrates [t0, t1] into pre (which is not reset). Samples: [begin, end), sorted by
-/// strictly increasing time, finite (see imu_sanity.h). Returns the number of pieces
+/// increasing time and finite (see imu_sanity.h; a stray duplicate or out-of-order sample
+/// is skipped, never integrated backwards). Returns the number of pieces
 /// integrated (0 when t1 <= t0 or there are no samples).
 template <class It>
 std::size_t integrateInterval(Preintegration& pre, It begin, It end, double t0, double t1) {
   if (!(t1 > t0) || begin == end) return 0;
-  // First sample after t0 (the pieces end at sample times inside (t0, t1), then at t1).
+  // Pieces end at the sample times inside (t0, t1), then at t1; `next` is the first sample
+  // after the piece start. Samples not after the start (duplicates, out of order) are
+  // skipped, so every piece has positive length and the pieces sum to t1 - t0.
   It next = begin;
-  while (next != end && next->t <= t0) ++next;
   std::size_t pieces = 0;
   double a = t0;
   while (a < t1) {
+    while (next != end && next->t <= a) ++next;
     const double b = (next != end && next->t < t1) ? next->t : t1;
-    if (b > a) {
-      const ImuSample m = interpolateSample(begin, end, next, 0.5 * (a + b));
-      pre.integrate(m.acc_B, m.omega_B, b - a);
-      ++pieces;
-    }
+    const ImuSample m = interpolateSample(begin, end, next, 0.5 * (a + b));
+    pre.integrate(m.acc_B, m.omega_B, b - a);
+    ++pieces;
     a = b;
-    if (next != end && next->t <= a) ++next;
   }
   return pieces;
 }

@@ -4,8 +4,9 @@
 
 namespace lion {
 
-/// Reading at time t between samples a and b (a.t < b.t; alpha clamped to [0, 1]).
+/// Reading at time t between samples a and b (alpha clamped to [0, 1]; b held if b.t <= a.t).
 inline ImuSample lerpSample(const ImuSample& a, const ImuSample& b, double t) {
+  if (!(b.t > a.t)) return ImuSample{t, b.acc_B, b.omega_B};  // degenerate pair: hold b
   double alpha = (t - a.t) / (b.t - a.t);
   alpha = alpha < 0.0 ? 0.0 : (alpha > 1.0 ? 1.0 : alpha);
   return ImuSample{t, a.acc_B + alpha * (b.acc_B - a.acc_B), a.omega_B + alpha * (b.omega_B - a.omega_B)};
