@@ -17,8 +17,11 @@ PreprocessResult preprocessScan(const LidarScan& scan, const PreprocessConfig& c
   const bool deskew = config.deskew && static_cast<bool>(T_Lend_L);
   const double min2 = range.min_range * range.min_range;
   const double max2 = range.max_range * range.max_range;
-  std::vector<Vec3> points;
-  std::vector<double> times;
+  // Scratch buffers reused across calls on a thread (no page faults per scan).
+  thread_local std::vector<Vec3> points;
+  thread_local std::vector<double> times;
+  points.clear();
+  times.clear();
   points.reserve(scan.points.size());
   if (deskew) times.reserve(scan.points.size());
   for (const LidarPoint& lp : scan.points) {
