@@ -12,6 +12,7 @@ world:
     tunnel_width: 5.5
     tunnel_height: 2.6
     arch_radius: 0.5
+    origin: [0, 20]   # the shaft (second row) along y = 0
 route:
   waypoints: [2, 0, 80, 0, 112, 0]
   stops: [1, 5]

@@ -3,7 +3,7 @@
 # turns, roll and pitch from the floor) excites the extrinsic.
 name: calibration
 description: slalom in a rough room with an undulating floor; lidar 0.1 m along IMU y
-duration: 90
+duration: 160
 world:
   kind: tiles
   tiles:

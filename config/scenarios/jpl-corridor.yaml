@@ -8,7 +8,7 @@ world:
   kind: office
   office:
     segments: ["room 6", "features 12", "plain 36", "features 12", "room 6"]
-    corridor_width: 2.0
+    corridor_width: 2.4
     height: 2.7
 route:
   waypoints: [2, 0, 70, 0]

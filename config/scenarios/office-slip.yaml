@@ -2,16 +2,16 @@
 # corridor has a long plain section; scan matching slips along it (about 9 m of error at
 # the return without the observability module).
 name: office-slip
-description: out and back through an office; 50 m featureless corridor section, a corner, a room
+description: out and back through an office; its corridor has a 50 m featureless section
 duration: 300
 world:
   kind: office
   office:
-    segments: ["room 8", "features 10", "plain 50", "features 8", "left", "features 12", "room 8"]
+    segments: ["room 8", "features 10", "plain 50", "features 10", "room 8"]
     corridor_width: 2.2
     height: 2.7
 route:
-  waypoints: [2, 0, 76, 0, 76, 18]
+  waypoints: [2, 0, 83, 0]
   out_and_back: true
 robot:
   cruise_speed: 0.9

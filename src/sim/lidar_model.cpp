@@ -70,29 +70,37 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
   std::vector<float> col_dt(n_cols);
   rays_.resize(n_cols * n_rings);
   const Mat3 R_B_L = T_B_L_.linear();
+  const double jitter_half_width = noisy ? std::sqrt(3.0) * config_.beam_jitter : 0.0;
+  std::vector<double> cos_el(n_rings), sin_el(n_rings);
+  for (std::size_t r = 0; r < n_rings; ++r) {
+    cos_el[r] = std::cos(spec_.elevations[r]);
+    sin_el[r] = std::sin(spec_.elevations[r]);
+  }
   for (std::size_t c = 0; c < n_cols; ++c) {
     const long long k = k_begin + static_cast<long long>(c);
     const double t = firingTime(k);
     col_dt[c] = static_cast<float>(t - scan.stamp);
     const double rev = revolutions(k);
     const double az = kTwoPi * (rev - std::floor(rev));  // encoder angle, clockwise from x_L
+    const double ca = std::cos(az), sa = std::sin(az);
     const Pose T_M_L = T_M_B(t) * T_B_L_;
     const Eigen::Vector3f origin = T_M_L.translation().cast<float>();
     const Mat3 R_M_L = T_M_L.linear();
     for (std::size_t r = 0; r < n_rings; ++r) {
-      const double el = spec_.elevations[r];
       const std::size_t i = c * n_rings + r;
-      dir_L[i] = Eigen::Vector3f(static_cast<float>(std::cos(el) * std::cos(az)), static_cast<float>(-std::cos(el) * std::sin(az)),
-                                 static_cast<float>(std::sin(el)));
-      double az_j = az, el_j = el;
-      if (noisy && config_.beam_jitter > 0.0) {
-        az_j += rng_.normal(config_.beam_jitter);
-        el_j += rng_.normal(config_.beam_jitter);
+      const double ce = cos_el[r], se = sin_el[r];
+      dir_L[i] = Eigen::Vector3f(static_cast<float>(ce * ca), static_cast<float>(-ce * sa), static_cast<float>(se));
+      // Jitter to first order in the (0.2 mrad) angle errors: d/daz and d/del of the
+      // direction (still unit length to 1e-7). Uniform jitter with the configured std.
+      double da = 0.0, de = 0.0;
+      if (jitter_half_width > 0.0) {
+        da = jitter_half_width * (2.0 * rng_.uniform() - 1.0);
+        de = jitter_half_width * (2.0 * rng_.uniform() - 1.0);
       }
-      const Vec3 d_L(std::cos(el_j) * std::cos(az_j), -std::cos(el_j) * std::sin(az_j), std::sin(el_j));
+      const Vec3 d_L(ce * ca - da * ce * sa - de * se * ca, -ce * sa - da * ce * ca + de * se * sa, se + de * ce);
       Ray& ray = rays_[i];
       ray.origin_W = origin;
-      ray.dir_W = (R_M_L * d_L).normalized().cast<float>();
+      ray.dir_W = (R_M_L * d_L).cast<float>();
       ray.max_range = static_cast<float>(max_range_);
     }
   }
@@ -105,18 +113,19 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
   scan.points.reserve(rays_.size());
   for (std::size_t i = 0; i < rays_.size(); ++i) {
     const RayHit& h = hits_[i];
-    // Random draws happen for every ray, hit or not, so one ray's outcome never shifts the
-    // noise of the others (stable output under small world changes).
-    const double u_drop = rng_.uniform();
-    const double n_range = rng_.normal();
-    const double n_int = rng_.normal();
     if (!h.hit) continue;
+    const double u_drop = noisy ? rng_.uniform() : 0.0;
+    const double n_range = noisy ? rng_.normal() : 0.0;
+    const double n_int = noisy ? 2.0 * rng_.uniform() - 1.0 : 0.0;
     const double range = h.range;
     if (range < config_.min_range || range > max_range_) continue;
     if (config_.mask_body) {
       const Vec3 d_B = R_B_L * dir_L[i].cast<double>();
-      const double entry = rayBoxEntry(o_B, d_B, body_lo, body_hi);
-      if (entry >= 0.0 && entry < range) continue;
+      // Only rays heading down from above the box (or any ray from beside it) can enter it.
+      if (!(o_B.z() >= body_hi.z() && d_B.z() >= 0.0)) {
+        const double entry = rayBoxEntry(o_B, d_B, body_lo, body_hi);
+        if (entry >= 0.0 && entry < range) continue;
+      }
     }
     const double cos_inc = std::clamp(static_cast<double>(-h.normal_W.dot(rays_[i].dir_W)), 0.0, 1.0);
     const double refl = reflectivity(h.material);
@@ -134,7 +143,7 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
     p.p_L = dir_L[i] * static_cast<float>(r_meas);
     p.dt = col_dt[i / n_rings];
     p.ring = static_cast<std::uint16_t>(i % n_rings);
-    const double intensity = 100.0 * refl * (0.3 + 0.7 * cos_inc) + (noisy ? 1.5 * n_int : 0.0);
+    const double intensity = 100.0 * refl * (0.3 + 0.7 * cos_inc) + (noisy ? 2.5 * n_int : 0.0);
     p.intensity = static_cast<float>(std::clamp(intensity, 0.0, 255.0));
     scan.points.push_back(p);
   }

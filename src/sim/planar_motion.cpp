@@ -72,7 +72,7 @@ PlanarMotion followRoute(const Route& route, const SpeedProfile& speeds, const R
     const double s_stop = path.vertexArc(stop.index);
     for (;;) {
       const Eigen::Vector2d pos(st.x, st.y);
-      s_prog = path.project(pos, s_prog - 0.5, std::min(s_prog + 2.0, s_stop));
+      s_prog = path.project(pos, s_prog, std::min(s_prog + 2.0, s_stop));  // progress never goes back
       const double to_stop = s_stop - s_prog;
       const Eigen::Vector2d stop_p = path.pointAt(s_stop);
       if (to_stop < 0.03 && (stop_p - pos).norm() < 0.08) break;  // arrived
@@ -124,7 +124,12 @@ PlanarMotion planMotion(Route route, const RouteConfig& route_config, const Robo
     spdlog::warn("route takes {:.1f} s, longer than the duration {:.1f} s: the run ends mid-route", m.duration(), duration);
     return m;
   }
-  if (!route_config.fill_duration || spare < 1.0 || route.points.size() < 3) return m;
+  if (!route_config.fill_duration || spare < 1.0) return m;
+  if (route.points.size() < 3) {
+    // Pauses need an interior vertex: split the (single) segment in the middle.
+    route.points.insert(route.points.begin() + 1, 0.5 * (route.points[0] + route.points[1]));
+    for (auto& st : route.stops) ++st.index;
+  }
   // Pauses at random interior vertices, then one correction of the last pause's dwell for
   // the braking/starting time the pauses themselves add.
   const std::size_t n_pause = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spare / route_config.mean_pause)));

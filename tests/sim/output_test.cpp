@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "lion/config/lion_config.h"
+#include "lion/io/bag_reader.h"
 #include "lion/io/tum.h"
 #include "lion/sim/sim_output.h"
 #include "test_meshes.h"
@@ -75,6 +76,57 @@ TEST(SimOutput, WritesABagThatRosbagInfoReads) {
   EXPECT_LT((T_B_L.translation() - test::roomScenario().T_B_L.toPose().translation()).norm(), 1e-9);
   EXPECT_NEAR(cal.imu.accel_noise_density, ImuModelConfig{}.accel_noise_density, 1e-12);
   EXPECT_NE(readAll(r.svg_path).find("<svg"), std::string::npos);
+}
+
+TEST(SimOutput, BagRoundTripsThroughTheBagReader) {
+  const fs::path dir = tempDir("round-trip");
+  const SimOutputResult r = simulateRoom(dir, 2);
+  // The same run, streamed in-process.
+  Scenario s = test::roomScenario(4.0);
+  SimulatorOptions o;
+  o.seed = 2;
+  o.ground_truth = false;
+  Simulator sim(s, std::shared_ptr<const World>(World::fromMesh(test::boxRoom())), o);
+  std::vector<ImuSample> imu;
+  std::vector<WheelSample> wheel;
+  std::vector<LidarScan> scans;
+  sim.run({[&](const ImuSample& m) { imu.push_back(m); }, [&](const WheelSample& m) { wheel.push_back(m); }, nullptr,
+           [&](const LidarScan& m) { scans.push_back(m); }});
+  BagReader reader(r.bag_path, BagReaderOptions{});
+  SensorMessage got;
+  std::size_t ni = 0, nw = 0, nl = 0;
+  double t_prev = -1.0;
+  while (reader.next(got)) {
+    EXPECT_GE(got.t, t_prev);  // time-ordered
+    t_prev = got.t;
+    if (got.kind == SensorMessage::Kind::kImu) {
+      ASSERT_LT(ni, imu.size());
+      const ImuSample& w = imu[ni++];
+      EXPECT_NEAR(got.t, w.t, 1e-8);
+      EXPECT_LT((got.imu.acc_B - w.acc_B).norm(), 1e-9);
+      EXPECT_LT((got.imu.omega_B - w.omega_B).norm(), 1e-9);
+    } else if (got.kind == SensorMessage::Kind::kWheel) {
+      ASSERT_LT(nw, wheel.size());
+      const WheelSample& w = wheel[nw++];
+      EXPECT_NEAR(got.t, w.t, 1e-8);
+      EXPECT_NEAR(got.wheel.v_forward, w.v_forward, 1e-9);
+      EXPECT_NEAR(got.wheel.yaw_rate, w.yaw_rate, 1e-9);
+    } else {
+      ASSERT_LT(nl, scans.size());
+      const LidarScan& w = scans[nl++];
+      EXPECT_NEAR(got.t, w.stamp, 1e-8);
+      ASSERT_EQ(got.lidar.points.size(), w.points.size());
+      for (std::size_t i = 0; i < w.points.size(); i += 101) {
+        EXPECT_LT((got.lidar.points[i].p_L - w.points[i].p_L).norm(), 1e-6f);
+        EXPECT_NEAR(got.lidar.points[i].dt, w.points[i].dt, 1e-7f);
+        EXPECT_EQ(got.lidar.points[i].ring, w.points[i].ring);
+      }
+    }
+  }
+  EXPECT_EQ(ni, imu.size());
+  EXPECT_EQ(nw, wheel.size());
+  EXPECT_EQ(nl, scans.size());
+  EXPECT_EQ(nl, r.stats.scans);
 }
 
 TEST(SimOutput, SameSeedGivesByteIdenticalFiles) {

@@ -1,10 +1,9 @@
 #pragma once
 /// Deterministic random numbers for the simulator: the same seed gives the same sequence on
-/// every platform (std::mt19937_64 is specified bit-exactly; the distributions below are
-/// ours because std::normal_distribution is implementation-defined).
+/// every platform (xoshiro256** seeded by SplitMix64, and our own distributions, because
+/// std::normal_distribution is implementation-defined).
 #include <cmath>
 #include <cstdint>
-#include <random>
 
 namespace lion::sim {
 
@@ -13,17 +12,30 @@ std::uint64_t deriveSeed(std::uint64_t seed, const char* stream);
 
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  explicit Rng(std::uint64_t seed);
+  /// Next 64 random bits (xoshiro256**).
+  std::uint64_t bits() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
   /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(engine_() >> 11) * (1.0 / 9007199254740992.0); }
+  double uniform() { return static_cast<double>(bits() >> 11) * (1.0 / 9007199254740992.0); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Standard normal (Box-Muller, both values used).
+  /// Standard normal (Marsaglia polar method, both values used).
   double normal();
   double normal(double sigma) { return sigma * normal(); }
   bool bernoulli(double p) { return uniform() < p; }
 
  private:
-  std::mt19937_64 engine_;
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t s_[4];
   bool has_spare_ = false;
   double spare_ = 0.0;
 };
