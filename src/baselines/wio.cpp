@@ -198,12 +198,16 @@ void WheelInertialOdometry::applyWheel(const WheelSample& wheel, const Vec3& ome
     Eigen::Matrix<double, 1, 1> r, Rm;
     r << config_.wheel_speed_scale * wheel.v_forward - v_O.x();
     Rm << var_v;
-    ekf_.update<1>(r, H_v.row(0), Rm, config_.wheel_gate_chi2, &applied);
+    const WioEkf::Mat15 mask = ekf_.headingLockMask();
+    ekf_.update<1>(r, H_v.row(0), Rm, config_.wheel_gate_chi2, &applied,
+                   config_.velocity_updates_heading ? nullptr : &mask);
   } else {
     const Vec3 r(config_.wheel_speed_scale * wheel.v_forward - v_O.x(), -v_O.y(), -v_O.z());
     const Vec3 var(var_v, config_.nhc_sigma_lateral * config_.nhc_sigma_lateral,
                    config_.nhc_sigma_vertical * config_.nhc_sigma_vertical);
-    ekf_.update<3>(r, H_v, Mat3(var.asDiagonal()), config_.wheel_gate_chi2, &applied);
+    const WioEkf::Mat15 mask = ekf_.headingLockMask();
+    ekf_.update<3>(r, H_v, Mat3(var.asDiagonal()), config_.wheel_gate_chi2, &applied,
+                   config_.velocity_updates_heading ? nullptr : &mask);
     ++stats_.nhc_updates;
   }
   if (!applied) {
@@ -242,7 +246,9 @@ void WheelInertialOdometry::applyNhc() {
   const Eigen::Vector2d r(-v_O.y(), -v_O.z());
   const Eigen::Vector2d var(config_.nhc_sigma_lateral * config_.nhc_sigma_lateral,
                             config_.nhc_sigma_vertical * config_.nhc_sigma_vertical);
-  ekf_.update<2>(r, Eigen::Matrix<double, 2, WioEkf::kDim>(H.bottomRows<2>()), Eigen::Matrix2d(var.asDiagonal()));
+  const WioEkf::Mat15 mask = ekf_.headingLockMask();
+  ekf_.update<2>(r, Eigen::Matrix<double, 2, WioEkf::kDim>(H.bottomRows<2>()), Eigen::Matrix2d(var.asDiagonal()), 0.0,
+                 nullptr, config_.velocity_updates_heading ? nullptr : &mask);
   ++stats_.nhc_updates;
 }
 

@@ -85,7 +85,8 @@ WioEkf::Mat1x15 WioEkf::wheelYawRateJacobian() const {
 
 template <int M>
 double WioEkf::update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<double, M, kDim>& H,
-                      const Eigen::Matrix<double, M, M>& Rm, double gate, bool* applied) {
+                      const Eigen::Matrix<double, M, M>& Rm, double gate, bool* applied,
+                      const Mat15* gain_mask) {
   using MatM = Eigen::Matrix<double, M, M>;
   const Eigen::Matrix<double, kDim, M> PHt = P_ * H.transpose();
   const MatM S = H * PHt + Rm;
@@ -95,7 +96,8 @@ double WioEkf::update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<
     if (applied) *applied = false;
     return mahalanobis;
   }
-  const Eigen::Matrix<double, kDim, M> K = ldlt.solve(PHt.transpose()).transpose();
+  Eigen::Matrix<double, kDim, M> K = ldlt.solve(PHt.transpose()).transpose();
+  if (gain_mask) K = (*gain_mask) * K;
   const Mat15 IKH = Mat15::Identity() - K * H;
   P_ = IKH * P_ * IKH.transpose() + K * Rm * K.transpose();
   P_ = 0.5 * (P_ + P_.transpose());
@@ -105,11 +107,19 @@ double WioEkf::update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<
 }
 
 template double WioEkf::update<1>(const Eigen::Matrix<double, 1, 1>&, const Eigen::Matrix<double, 1, kDim>&,
-                                  const Eigen::Matrix<double, 1, 1>&, double, bool*);
+                                  const Eigen::Matrix<double, 1, 1>&, double, bool*, const Mat15*);
 template double WioEkf::update<2>(const Eigen::Matrix<double, 2, 1>&, const Eigen::Matrix<double, 2, kDim>&,
-                                  const Eigen::Matrix<double, 2, 2>&, double, bool*);
+                                  const Eigen::Matrix<double, 2, 2>&, double, bool*, const Mat15*);
 template double WioEkf::update<3>(const Eigen::Matrix<double, 3, 1>&, const Eigen::Matrix<double, 3, kDim>&,
-                                  const Eigen::Matrix<double, 3, 3>&, double, bool*);
+                                  const Eigen::Matrix<double, 3, 3>&, double, bool*, const Mat15*);
+
+WioEkf::Mat15 WioEkf::headingLockMask() const {
+  Mat15 mask = Mat15::Identity();
+  const Vec3 up_B = R_W_B().transpose() * Vec3::UnitZ();  // W's z axis in B
+  mask.block<3, 3>(0, 0) = Mat3::Identity() - up_B * up_B.transpose();
+  mask.block<3, 3>(12, 12).setZero();
+  return mask;
+}
 
 void WioEkf::inject(const Vec15& dx) {
   x_.q_W_B = (x_.q_W_B * expQuat(dx.segment<3>(0))).normalized();

@@ -42,11 +42,18 @@ TEST(Wio, CircleWithRotatedOffsetImuNoiseless) {
   std::printf("circle: path %.1f m, max position error %.3g m, max attitude error %.3g rad\n", r.path_length,
               r.max_position_error, r.max_rotation_error);
   EXPECT_GT(r.path_length, 90.0);  // more than one full turn
-  // Measured: 8.3 mm and 1.4e-4 rad over 104 m.
+  // Measured: 1.6 mm and 2.2e-5 rad over 104 m.
   EXPECT_LT(r.max_position_error, 0.02);
   EXPECT_LT(r.max_rotation_error, 5e-4);
   // The body rate is reported bias-corrected in B.
   EXPECT_NEAR(r.outputs.back().omega_B.norm(), m.wheel(r.outputs.back().t).yaw_rate, 1e-3);
+  // Letting the velocity measurements correct heading and gyro bias too works as well here.
+  WioConfig coupled;
+  coupled.velocity_updates_heading = true;
+  WheelInertialOdometry wio2(coupled, ImuConfig{}, m.T_O_B.inverse());
+  const RunResult r2 = testing::runWio(wio2, m, RunOptions{});
+  EXPECT_LT(r2.max_position_error, 0.02);
+  EXPECT_LT(r2.max_rotation_error, 5e-4);
 }
 
 TEST(Wio, MovingStartIsBestEffort) {
@@ -98,7 +105,7 @@ TEST(Wio, NoisyRunsStayConsistent) {
                 nees);
     if (nees < 14.2) ++within_3sigma;
   }
-  // Measured: final errors 0.08-0.89 m (0.1-1.4 %) of the 66 m path; NEES 0.1-3.2, all
+  // Measured: final errors 0.06-1.0 m (0.1-1.5 %) of the 66 m path; NEES 0.03-4.0, all
   // runs within 3 sigma (the filter is on the conservative side).
   EXPECT_LT(worst, 0.02);
   EXPECT_GE(within_3sigma, runs - 1);
@@ -121,7 +128,7 @@ TEST(Wio, WheelGapIsFlaggedAndRecovers) {
   }
   EXPECT_TRUE(warned_in_gap);
   EXPECT_TRUE(ok_after);
-  // IMU and the constraints carry it through 5 s. Measured: 1.8 mm.
+  // IMU and the constraints carry it through 5 s. Measured: 0.24 mm.
   EXPECT_LT(r.max_position_error, 0.01);
 }
 
@@ -167,7 +174,7 @@ TEST(Wio, BadAndReorderedInputIsDroppedAndLogged) {
   const Vec3 d = wio.filter().state().p_W - clean.filter().state().p_W;
   std::printf("reordered input: %.3g m from the clean run, %zu replays\n", d.norm(), s.wheel_replays);
   EXPECT_GT(s.wheel_replays, 300u);
-  // Measured: 5.3 mm (late wheel samples are replayed at their own stamps).
+  // Measured: 4.1 mm (late wheel samples are replayed at their own stamps).
   EXPECT_LT(d.norm(), 0.02) << d.transpose();
   EXPECT_EQ(wio.health(), HealthState::kOk);
 }

@@ -53,10 +53,16 @@ class WioEkf {
   /// EKF update with residual r = z - h(x), Jacobian H = dh/d(error) and measurement
   /// covariance Rm (Joseph form), then injects the correction. Returns the Mahalanobis
   /// distance r^T S^-1 r of the innovation (before the update). With gate > 0 the update is
-  /// skipped when that distance exceeds gate; `applied` tells which.
+  /// skipped when that distance exceeds gate; `applied` tells which. With gain_mask, the
+  /// gain is K = gain_mask * K_optimal (the Joseph form keeps the covariance right for it).
   template <int M>
   double update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<double, M, kDim>& H,
-                const Eigen::Matrix<double, M, M>& Rm, double gate = 0.0, bool* applied = nullptr);
+                const Eigen::Matrix<double, M, M>& Rm, double gate = 0.0, bool* applied = nullptr,
+                const Mat15* gain_mask = nullptr);
+
+  /// Gain mask that keeps an update from changing the heading (rotation about W's z) and
+  /// the gyro bias: the velocity constraints then correct velocity, roll and pitch only.
+  Mat15 headingLockMask() const;
 
   /// Applies an error-state correction to the nominal state.
   void inject(const Vec15& dx);

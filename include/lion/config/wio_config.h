@@ -26,6 +26,12 @@ struct WioConfig : cfg::Section {
   double nhc_sigma_lateral = 0.05;
   double nhc_sigma_vertical = 0.05;
   bool nhc_at_imu_rate = true;
+  /// Let the velocity measurements (wheel speed, constraints) correct the heading and the
+  /// gyro bias. Off by default: on real skid-steer data (Husky) lateral slip in turns then
+  /// drags the heading and the yaw gyro bias; with it off, heading comes from the gyro
+  /// (bias from a static start and the wheel yaw rate) and the constraints fix velocity,
+  /// roll and pitch.
+  bool velocity_updates_heading = false;
   /// Floors on the wheel measurement noise (the message variances are used above them).
   double min_speed_sigma = 0.02;            ///< [m/s]
   double min_yaw_rate_sigma = 0.02;         ///< [rad/s]
@@ -57,6 +63,7 @@ struct WioConfig : cfg::Section {
     v("nhc_sigma_lateral", nhc_sigma_lateral, cfg::positive());
     v("nhc_sigma_vertical", nhc_sigma_vertical, cfg::positive());
     v("nhc_at_imu_rate", nhc_at_imu_rate);
+    v("velocity_updates_heading", velocity_updates_heading);
     v("min_speed_sigma", min_speed_sigma, cfg::positive());
     v("min_yaw_rate_sigma", min_yaw_rate_sigma, cfg::positive());
     v("use_wheel_yaw_rate", use_wheel_yaw_rate);
