@@ -49,38 +49,18 @@ ImuSample sample(double t, double ax) {
   ImuSample s;
   s.t = t;
   s.acc_B = Vec3(ax, 0, 0);
-  s.omega_B = Vec3(0, 0, ax);
   return s;
 }
 
-// Zero-order hold: the integral of a piecewise-constant signal over any interval.
-TEST(ImuBuffer, IntegratesPiecewiseConstant) {
-  ImuBuffer b;
-  for (int i = 0; i < 10; ++i) b.push(sample(0.1 * i, static_cast<double>(i)));  // value i on [0.1 i, 0.1 (i+1))
-  auto integral = [&](double a, double c) {
-    double sum = 0.0, len = 0.0;
-    b.integrate(a, c, [&](const Vec3& acc, const Vec3&, double, double dt) {
-      sum += acc.x() * dt;
-      len += dt;
-    });
-    EXPECT_NEAR(len, c - a, 1e-12);
-    return sum;
-  };
-  EXPECT_NEAR(integral(0.0, 0.1), 0.0, 1e-12);
-  EXPECT_NEAR(integral(0.15, 0.35), 0.05 * 1 + 0.1 * 2 + 0.05 * 3, 1e-12);
-  EXPECT_NEAR(integral(0.85, 1.2), 0.05 * 8 + 0.3 * 9, 1e-12);  // the last reading holds past the end
-  EXPECT_NEAR(integral(-0.1, 0.05), 0.0, 1e-12);                 // the first reading covers the time before
-  EXPECT_EQ(b.integrate(0.5, 0.5, [](const Vec3&, const Vec3&, double, double) {}), 0u);
-}
-
-TEST(ImuBuffer, DropBeforeKeepsTheHoldingSample) {
+TEST(ImuBuffer, DropBeforeKeepsTheBoundingSample) {
   ImuBuffer b;
   for (int i = 0; i < 10; ++i) b.push(sample(0.1 * i, static_cast<double>(i)));
   b.dropBefore(0.45);
   EXPECT_NEAR(b.front().t, 0.4, 1e-12);
-  double sum = 0.0;
-  b.integrate(0.45, 0.55, [&](const Vec3& acc, const Vec3&, double, double dt) { sum += acc.x() * dt; });
-  EXPECT_NEAR(sum, 0.05 * 4 + 0.05 * 5, 1e-12);
+  EXPECT_EQ(b.size(), 6u);
+  b.dropBefore(100.0);
+  EXPECT_EQ(b.size(), 1u);  // the newest sample always stays
+  EXPECT_NEAR(b.latestTime(), 0.9, 1e-12);
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
 #pragma once
-/// Recent IMU samples, with integration over arbitrary time intervals. A sample at t_i is
-/// held constant over [t_i, t_{i+1}) (zero-order hold); the first sample also covers the
-/// time just before it, the last one the time after it (until the next sample arrives).
+/// Recent IMU samples (strictly increasing times, checked by the input guard), kept from
+/// just before the oldest time still needed (the latest keyframe, the sweep being
+/// deskewed). Integration over intervals is imu/interval_integration.h.
 #include <deque>
-#include <functional>
 
 #include "lion/core/types.h"
 
@@ -19,13 +18,11 @@ class ImuBuffer {
   double latestTime() const { return samples_.empty() ? -1e300 : samples_.back().t; }
   const std::deque<ImuSample>& samples() const { return samples_; }
 
-  /// Drops samples no longer needed to integrate from time t on (keeps the one holding at t).
-  void dropBefore(double t);
-
-  /// Calls f(acc_B, omega_B, t_start, dt) for each held piece of [a, b] (a < b), in order.
-  /// Returns the number of pieces (0 when the buffer is empty or a >= b).
-  using PieceFn = std::function<void(const Vec3& acc_B, const Vec3& omega_B, double t_start, double dt)>;
-  std::size_t integrate(double a, double b, const PieceFn& f) const;
+  /// Drops samples no longer needed from time t on (keeps the last one at or before t,
+  /// which bounds the interval holding t).
+  void dropBefore(double t) {
+    while (samples_.size() >= 2 && samples_[1].t <= t) samples_.pop_front();
+  }
 
  private:
   std::deque<ImuSample> samples_;
