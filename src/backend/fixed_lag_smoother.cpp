@@ -45,10 +45,11 @@ BlockShape FixedLagSmoother::shapeOf(const double* block) const {
 }
 
 void FixedLagSmoother::addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost,
-                                 std::vector<double*> blocks) {
+                                 std::vector<double*> blocks, std::unique_ptr<ceres::LossFunction> loss) {
   Factor f;
   f.kind = kind;
   f.cost = std::move(cost);
+  f.loss = std::move(loss);
   for (double* b : blocks) f.shapes.push_back(shapeOf(b));
   f.blocks = std::move(blocks);
   factors_.push_back(std::move(f));
@@ -166,7 +167,11 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
       res.message = "lidar measurement ignored (not finite or not symmetric)";
     } else {
       const Mat6 info = lidar->information / config_.lidar_covariance_scale;
-      addFactor(FactorKind::kLidar, makeLidarFactor(lidar->T_Lprev_Lcurr, info), {prev_kf.pose, cur.pose, T_B_L_});
+      std::unique_ptr<ceres::LossFunction> loss;
+      if (config_.lidar_robust_kernel == "huber") loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
+      if (config_.lidar_robust_kernel == "cauchy") loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
+      addFactor(FactorKind::kLidar, makeLidarFactor(lidar->T_Lprev_Lcurr, info), {prev_kf.pose, cur.pose, T_B_L_},
+                std::move(loss));
     }
   }
 
@@ -194,7 +199,7 @@ SmootherResult FixedLagSmoother::solve() {
   problem.AddParameterBlock(T_B_L_, 7, &manifold_);
   if (!extrinsics_config_.estimate_online) problem.SetParameterBlockConstant(T_B_L_);
   if (!config_.marginalize && dropped_any_) problem.SetParameterBlockConstant(window_.front()->pose);
-  for (const Factor& f : factors_) problem.AddResidualBlock(f.cost.get(), nullptr, f.blocks);
+  for (const Factor& f : factors_) problem.AddResidualBlock(f.cost.get(), f.loss.get(), f.blocks);
 
   // Snapshot, to restore if the solve goes wrong.
   std::vector<std::vector<double>> snapshot;
@@ -287,7 +292,9 @@ int FixedLagSmoother::shrinkWindow(int& prior_rank) {
     std::vector<double*> prior_blocks;
     if (config_.marginalize) {
       std::vector<FactorRef> refs;
-      for (std::size_t i : touching) refs.push_back({factors_[i].cost.get(), factors_[i].blocks, factors_[i].shapes});
+      for (std::size_t i : touching) {
+        refs.push_back({factors_[i].cost.get(), factors_[i].blocks, factors_[i].shapes, factors_[i].loss.get()});
+      }
       std::vector<double*> constant;
       if (!extrinsics_config_.estimate_online) constant.push_back(T_B_L_);
       MarginalizationResult m = marginalize(refs, {old.pose, old.speed_bias}, constant);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 #include "lion/backend/pose_manifold.h"
 
@@ -35,6 +36,13 @@ bool evaluateTangent(const FactorRef& f, Eigen::VectorXd& residual, std::vector<
     } else {
       jacobians[k] = ambient[k];
     }
+  }
+  if (f.loss != nullptr) {
+    double rho[3];
+    f.loss->Evaluate(residual.squaredNorm(), rho);
+    const double w = std::sqrt(std::max(rho[1], 0.0));
+    residual *= w;
+    for (auto& J : jacobians) J *= w;
   }
   return residual.allFinite();
 }

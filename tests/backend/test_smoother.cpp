@@ -263,3 +263,39 @@ TEST(Smoother, InvalidConfigThrows) {
 
 }  // namespace
 }  // namespace lion
+
+namespace lion {
+namespace {
+
+/// Max position error over the run with one gross lidar outlier (0.5 m) at t = 2 s.
+double errorWithOutlier(const std::string& kernel) {
+  test::Scenario sc;
+  sc.duration = 4.0;
+  SmootherConfig cfg;
+  cfg.compute_covariance = false;
+  cfg.lidar_robust_kernel = kernel;
+  FixedLagSmoother s(cfg, test::extrinsicsFrom(sc.T_B_L_true, false), kGravity);
+  s.initialize(sc.imu.traj.state(0.0), ImuBias{}, sc.prior);
+  double worst = 0.0;
+  for (int k = 1; k <= 40; ++k) {
+    const double t0 = (k - 1) * 0.1, t1 = k * 0.1;
+    LidarMeasurement m = test::relativeLidar(sc.imu.traj, sc.T_B_L_true, t0, t1, 1e-3, 2e-3, nullptr);
+    if (k == 20) m.T_Lprev_Lcurr.translation() += Vec3(0.5, 0.0, 0.0);
+    const SmootherResult r = s.addKeyframe(t1, sc.imu.preintegrate(t0, t1, s.latest().bias), m);
+    worst = std::max(worst, positionError(r.latest, sc.imu.traj));
+  }
+  return worst;
+}
+
+TEST(Smoother, RobustKernelLimitsALidarOutlier) {
+  const double plain = errorWithOutlier("none");
+  const double huber = errorWithOutlier("huber");
+  const double cauchy = errorWithOutlier("cauchy");
+  std::printf("0.5 m lidar outlier: max position error none %.4f m, huber %.4f m, cauchy %.4f m\n", plain, huber,
+              cauchy);
+  EXPECT_LT(huber, 0.5 * plain);
+  EXPECT_LT(cauchy, 0.5 * plain);
+}
+
+}  // namespace
+}  // namespace lion

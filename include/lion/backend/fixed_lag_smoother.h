@@ -11,6 +11,7 @@
 ///   for each keyframe: s.addKeyframe(t, preint_since_previous, lidar_measurement_or_nullopt);
 /// Single-threaded by default (SmootherConfig::num_threads); deterministic.
 #include <ceres/cost_function.h>
+#include <ceres/loss_function.h>
 
 #include <deque>
 #include <memory>
@@ -66,9 +67,11 @@ class FixedLagSmoother {
     std::unique_ptr<ceres::CostFunction> cost;
     std::vector<double*> blocks;
     std::vector<BlockShape> shapes;
+    std::unique_ptr<ceres::LossFunction> loss;  ///< null: plain least squares
   };
 
-  void addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost, std::vector<double*> blocks);
+  void addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost, std::vector<double*> blocks,
+                 std::unique_ptr<ceres::LossFunction> loss = nullptr);
   BlockShape shapeOf(const double* block) const;
   SmootherResult solve();
   int shrinkWindow(int& prior_rank);

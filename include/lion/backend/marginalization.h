@@ -6,6 +6,7 @@
 /// become a LinearPriorFactor r = S dx + r0 with S = sqrt(Lambda) U^T, r0 = sqrt(Lambda)^-1 U^T g*
 /// (H* = U Lambda U^T, eigenvalues below a threshold dropped), as in VINS-Mono.
 #include <ceres/cost_function.h>
+#include <ceres/loss_function.h>
 
 #include <Eigen/Core>
 #include <memory>
@@ -20,10 +21,12 @@ struct FactorRef {
   const ceres::CostFunction* cost = nullptr;
   std::vector<double*> blocks;
   std::vector<BlockShape> shapes;
+  const ceres::LossFunction* loss = nullptr;  ///< robust kernel, or null
 };
 
 /// Residual and tangent-space Jacobians (one per block, rows x tangentSize) of a factor at
-/// the blocks' current values. Returns false when the cost function fails.
+/// the blocks' current values. With a robust kernel both are scaled by sqrt(rho'(|r|^2))
+/// (iteratively-reweighted form). Returns false when the cost function fails.
 bool evaluateTangent(const FactorRef& f, Eigen::VectorXd& residual, std::vector<Eigen::MatrixXd>& jacobians);
 
 struct MarginalizationResult {

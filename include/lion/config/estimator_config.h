@@ -68,6 +68,9 @@ struct SmootherConfig : cfg::Section {
   /// false: they are dropped and the oldest remaining pose is held fixed (a baseline).
   bool marginalize = true;
   bool compute_covariance = true;       ///< 6x6 covariance of the latest pose after each solve
+  /// Robust kernel of the lidar relative-pose factor, on the whitened residual norm [sigmas].
+  std::string lidar_robust_kernel = "none";  ///< none | huber | cauchy
+  double lidar_robust_width = 3.0;
 
   template <class V>
   void visit(V& v) {
@@ -77,6 +80,8 @@ struct SmootherConfig : cfg::Section {
     v("lidar_covariance_scale", lidar_covariance_scale, cfg::positive());
     v("marginalize", marginalize);
     v("compute_covariance", compute_covariance);
+    v("lidar_robust_kernel", lidar_robust_kernel, cfg::oneOf({"none", "huber", "cauchy"}));
+    v("lidar_robust_width", lidar_robust_width, cfg::positive());
   }
 };
 
