@@ -5,6 +5,7 @@
 #include <embree3/rtcore.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -56,6 +57,8 @@ struct World::Impl {
   bool intersect(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar, float& t, unsigned& prim,
                  bool shell_only = false) const;
   RayHit makeHit(const Ray& ray, float t, unsigned prim) const;
+  /// Same from Embree's (unnormalized) geometric normal, saving the vertex fetches.
+  RayHit makeHit(const Ray& ray, float t, unsigned prim, const Eigen::Vector3f& Ng) const;
 };
 
 World::World() : impl_(std::make_unique<Impl>()) {}
@@ -168,6 +171,18 @@ RayHit World::Impl::makeHit(const Ray& ray, float t, unsigned prim) const {
   return h;
 }
 
+RayHit World::Impl::makeHit(const Ray& ray, float t, unsigned prim, const Eigen::Vector3f& Ng) const {
+  const float len = Ng.norm();
+  if (!(len > 0.0f)) return makeHit(ray, t, prim);
+  RayHit h;
+  h.hit = true;
+  h.range = t;
+  h.normal_W = Ng.dot(ray.dir_W) > 0.0f ? Eigen::Vector3f(-Ng / len) : Eigen::Vector3f(Ng / len);
+  h.material = mesh.materials[prim];
+  h.triangle = prim;
+  return h;
+}
+
 RayHit World::castRay(const Ray& ray) const {
   float t = 0.0f;
   unsigned prim = 0;
@@ -225,8 +240,48 @@ std::size_t World::memoryBytes() const {
 }
 
 void World::castRays(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const {
-  hits.resize(rays.size());
-  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = castRay(rays[i]);
+  // Packets of 8 rays (rtcIntersect8, AVX2 width; 16-wide measured no faster); invalid rays are masked out.
+  constexpr int kW = 8;
+  hits.assign(rays.size(), RayHit{});
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) RTCRayHit8 rh;
+  alignas(64) int valid[kW];
+  for (std::size_t base = 0; base < rays.size(); base += kW) {
+    const int n = static_cast<int>(std::min<std::size_t>(kW, rays.size() - base));
+    for (int k = 0; k < kW; ++k) {
+      valid[k] = 0;
+      rh.ray.tnear[k] = 0.0f;
+      rh.ray.tfar[k] = 0.0f;
+      rh.ray.org_x[k] = rh.ray.org_y[k] = rh.ray.org_z[k] = 0.0f;
+      rh.ray.dir_x[k] = 1.0f;
+      rh.ray.dir_y[k] = rh.ray.dir_z[k] = 0.0f;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.mask[k] = 0xFFFFFFFFu;
+      rh.ray.id[k] = static_cast<unsigned>(k);
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      if (k >= n) continue;
+      const Ray& r = rays[base + static_cast<std::size_t>(k)];
+      if (!(r.max_range > 0.0f) || !r.origin_W.allFinite() || !r.dir_W.allFinite() || r.dir_W.squaredNorm() == 0.0f) continue;
+      valid[k] = -1;
+      rh.ray.org_x[k] = r.origin_W.x();
+      rh.ray.org_y[k] = r.origin_W.y();
+      rh.ray.org_z[k] = r.origin_W.z();
+      rh.ray.dir_x[k] = r.dir_W.x();
+      rh.ray.dir_y[k] = r.dir_W.y();
+      rh.ray.dir_z[k] = r.dir_W.z();
+      rh.ray.tfar[k] = r.max_range;
+    }
+    rtcIntersect8(valid, impl_->scene, &ctx, &rh);
+    for (int k = 0; k < n; ++k) {
+      if (valid[k] == 0 || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      hits[base + static_cast<std::size_t>(k)] = impl_->makeHit(rays[base + static_cast<std::size_t>(k)], rh.ray.tfar[k], rh.hit.primID[k],
+                                                                Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
+    }
+  }
 }
 
 }  // namespace lion::sim

@@ -101,6 +101,13 @@ TEST(WorldRaycast, ConcurrentCastRaysEqualSerial) {
     EXPECT_EQ(serial[i].range, a[i].range);
     EXPECT_EQ(serial[i].range, b[i].range);
     EXPECT_EQ(serial[i].triangle, a[i].triangle);
+    // Packets (castRays) and single rays (castRay) agree.
+    const RayHit one = world->castRay(rays[i]);
+    ASSERT_EQ(one.hit, serial[i].hit);
+    if (one.hit) {
+      EXPECT_NEAR(one.range, serial[i].range, 1e-5f * std::max(1.0f, one.range));
+      EXPECT_NEAR(one.normal_W.dot(serial[i].normal_W), 1.0f, 1e-5f);
+    }
   }
 }
 

@@ -100,12 +100,12 @@ struct MineSpec : cfg::Section {
 ///   "left" / "right"  a 90 deg corner
 /// The two ends of the path are closed by walls.
 struct OfficeSpec : cfg::Section {
-  std::vector<std::string> segments{"room 6", "features 12", "plain 36", "features 12", "room 6"};
+  std::vector<std::string> segments{"room 8", "features 12", "plain 36", "features 12", "room 8"};  ///< jpl-corridor
   double corridor_width = 2.0;         ///< [m]
   double height = 2.7;                 ///< [m]
-  double room_width = 6.0;             ///< [m]
-  double room_height = 3.0;            ///< [m]
-  double feature_spacing = 2.5;        ///< [m] mean spacing of features along each wall
+  double room_width = 9.0;             ///< [m]
+  double room_height = 3.5;            ///< [m]
+  double feature_spacing = 1.8;        ///< [m] mean spacing of features along each wall
   double door_weight = 0.35;           ///< relative frequency of doors (recessed 0.15 m, 0.9 x 2.1 m)
   double recess_weight = 0.2;          ///< of full-height recesses (0.5 m deep)
   double opening_weight = 0.15;        ///< of side openings (closed stubs, 3 m deep)
