@@ -7,10 +7,10 @@ RpeResult computeRpe(const Association& association, double delta) {
   r.delta = delta;
   const auto& pairs = association.pairs;
   if (pairs.empty()) return r;
-  std::vector<std::size_t> ids{0};
+  std::vector<std::size_t> ids;  // as evo: the first index is where the path first reaches delta
   double travelled = 0.0;
-  for (std::size_t i = 1; i < pairs.size(); ++i) {
-    travelled += (pairs[i].T_W_gt.translation() - pairs[i - 1].T_W_gt.translation()).norm();
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (i > 0) travelled += (pairs[i].T_W_gt.translation() - pairs[i - 1].T_W_gt.translation()).norm();
     if (travelled >= delta) {
       ids.push_back(i);
       travelled = 0.0;
