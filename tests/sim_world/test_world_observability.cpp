@@ -1,0 +1,59 @@
+// The scenario worlds constrain translation as the paper's places do: kappa of
+// A_tt = sum n n^T over the surface normals a VLP-16 sweep sees (mesh normals, an
+// estimator-independent geometric check; docs/readme/worlds.md has the estimator's values).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "world_test_helpers.h"
+
+namespace lion::sim {
+namespace {
+
+double sweepKappa(const World& w, float x, float y) {
+  const float z = w.floorHeight(x, y, 0.5f) + 0.7f;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  std::vector<Ray> rays;
+  for (int az = 0; az < 900; ++az)
+    for (int ring = 0; ring < 16; ++ring) {
+      const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0, a = az * 0.4 * M_PI / 180.0;
+      Ray r;
+      r.origin_W = Eigen::Vector3f(x, y, z);
+      r.dir_W = Eigen::Vector3d(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a), std::sin(el)).cast<float>();
+      rays.push_back(r);
+    }
+  std::vector<RayHit> hits;
+  w.castRays(rays, hits);
+  for (const auto& h : hits)
+    if (h.hit && h.range > 0.5f) A += h.normal_W.cast<double>() * h.normal_W.cast<double>().transpose();
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A).eigenvalues();
+  return ev(2) / ev(0);
+}
+
+TEST(WorldObservability, ArchCoalMineShaftIsDegenerateIntersectionIsNot) {
+  const auto w = World::build(test::specFromYaml(R"(
+kind: tiles
+tiles:
+  rows: [". . . . . . .", "D0 S0 S0 S0 X0 S0 D2", ". . . . . . ."]
+  origin: [0, 20]
+  tile_size: 20
+  tunnel_width: 5.5
+  tunnel_height: 2.5
+  arch_radius: 0.3
+)"),
+                              1);
+  const double shaft = sweepKappa(*w, 40.0f, 0.0f), crossing = sweepKappa(*w, 80.0f, 0.0f);
+  EXPECT_GT(shaft, 10.0);
+  EXPECT_LT(crossing, 5.0);
+  EXPECT_GT(shaft, 5.0 * crossing);
+}
+
+TEST(WorldObservability, JplCorridorPlainMiddleIsDegenerateEndsAreNot) {
+  const auto w = World::build(test::specFromYaml("kind: office\n"), 1);  // the default office is jpl-corridor
+  const double end = sweepKappa(*w, 4.0f, 0.0f), middle = sweepKappa(*w, 38.0f, 0.0f);
+  EXPECT_LT(end, 3.0);
+  EXPECT_GT(middle, 13.0);
+}
+
+}  // namespace
+}  // namespace lion::sim
