@@ -193,7 +193,7 @@ struct BagReader::Impl {
           if (layout) spdlog::warn("{}: the point field table changed; detecting the layout again", where(m.getTopic()));
           layout = std::make_unique<PointCloudLayout>(detectLayout(raw, options.cloud));
           layout_fields = raw.fields;
-          spdlog::info("{}: {}", m.getTopic(), layout->describe());
+          spdlog::debug("{}: {}", m.getTopic(), layout->describe());
         }
         out.lidar = decodePointCloud(raw, *layout, options.cloud);
         out.t = raw.stamp;
