@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace lion::sim {
 namespace {
@@ -118,6 +119,11 @@ ScalarGrid WorldField::sample() const {
   g.ny = static_cast<int>(std::ceil(ext.y() / cell_)) + 1;
   g.nz = static_cast<int>(std::ceil(ext.z() / cell_)) + 1;
   const std::size_t n = static_cast<std::size_t>(g.nx) * g.ny * g.nz;
+  constexpr std::size_t kMaxNodes = 300'000'000;  // 1.2 GB of samples
+  if (n > kMaxNodes) {
+    throw std::runtime_error("world too large: " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + "x" + std::to_string(g.nz) +
+                             " field samples at cell_size " + std::to_string(cell_) + " m; use a larger cell_size or a smaller world");
+  }
   g.values.assign(n, static_cast<float>(margin_));
   const double skip = noise_bound_ + 2.0 * cell_;
   for (int j = 1; j + 1 < g.ny; ++j) {

@@ -1,5 +1,7 @@
 #include "lion/sim/world_spec.h"
 
+#include <algorithm>
+
 #include "lion/sim/office.h"
 #include "lion/sim/tiles.h"
 
@@ -36,6 +38,17 @@ std::string PropsSpec::validate() const {
   return "";
 }
 
-std::string WorldSpec::validate() const { return ""; }
+std::string WorldSpec::validate() const {
+  // A tunnel must span several meshing cells, or walls and pillars alias away.
+  double smallest = 0.0;
+  if (kind == "tiles") smallest = std::min(tiles.tunnel_width, tiles.tunnel_height);
+  if (kind == "mine") smallest = std::min(mine.entry_width, mine.height);
+  if (kind == "office") smallest = office.corridor_width;
+  if (cell_size * 4.0 > smallest) {
+    return "cell_size " + std::to_string(cell_size) + " m is too coarse for a " + std::to_string(smallest) +
+           " m tunnel/corridor (at most a quarter of it)";
+  }
+  return "";
+}
 
 }  // namespace lion::sim

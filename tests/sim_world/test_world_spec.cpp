@@ -18,6 +18,7 @@ TEST(WorldSpec, ReadsYamlAndRejectsUnknownKeys) {
   EXPECT_THROW(test::specFromYaml("kind: mine\nmine: {entrys: 2}\n"), ConfigError);
   EXPECT_THROW(test::specFromYaml("kind: cave\n"), ConfigError);
   EXPECT_THROW(test::specFromYaml("cell_size: -1\n"), ConfigError);
+  EXPECT_THROW(test::specFromYaml("kind: office\ncell_size: 1.0\n"), ConfigError);  // 2 m corridor, 1 m cells
 }
 
 TEST(WorldSpec, RejectsBadTilesAndSegments) {
