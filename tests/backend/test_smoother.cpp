@@ -218,6 +218,7 @@ TEST(Smoother, CovarianceOfLatestPoseIsPositiveDefinite) {
   test::Scenario sc;
   sc.duration = 4.0;
   SmootherConfig cfg;
+  cfg.compute_covariance = true;
   FixedLagSmoother s(cfg, test::extrinsicsFrom(sc.T_B_L_true), kGravity);
   SmootherResult last;
   test::runScenario(sc, s, [&](double, const SmootherResult& r) { last = r; });

@@ -67,7 +67,7 @@ struct SmootherConfig : cfg::Section {
   /// true: states leaving the window are marginalized into a prior (Schur complement);
   /// false: they are dropped and the oldest remaining pose is held fixed (a baseline).
   bool marginalize = true;
-  bool compute_covariance = true;       ///< 6x6 covariance of the latest pose after each solve
+  bool compute_covariance = false;      ///< 6x6 covariance of the latest pose after each solve (~2.5 ms)
   /// Robust kernel of the lidar relative-pose factor, on the whitened residual norm [sigmas].
   std::string lidar_robust_kernel = "none";  ///< none | huber | cauchy
   double lidar_robust_width = 3.0;
