@@ -1,0 +1,79 @@
+#include "run_writer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "lion/io/tum.h"
+
+namespace lion::cli {
+
+RunWriter::RunWriter(const std::string& dir) : dir_(dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
+  odometry_ = open("odometry.tum", "# t tx ty tz qx qy qz qw  (IMU body B in W, IMU rate)");
+  keyframes_ = open("keyframes.tum", "# t tx ty tz qx qy qz qw  (smoothed keyframes, IMU body B in W)");
+  observability_ = open("observability.csv",
+                        "t,kappa,lambda_min,lambda_mid,lambda_max,"
+                        "e_min_x,e_min_y,e_min_z,e_mid_x,e_mid_y,e_mid_z,e_max_x,e_max_y,e_max_z,kappa_schur,degenerate");
+  extrinsics_ = open("extrinsics.csv", "t,tx,ty,tz,qx,qy,qz,qw");
+  health_ = open("health.csv",
+                 "t,state,imu_rate,lidar_rate,wheel_rate,imu_max_gap,lidar_max_gap,imu_dropped,lidar_dropped,"
+                 "scans,scans_without_lidar,kappa,frontend_ms,backend_ms,reason");
+}
+
+std::ofstream RunWriter::open(const std::string& name, const std::string& header) {
+  const std::string path = (std::filesystem::path(dir_) / name).string();
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  f << header << '\n';
+  return f;
+}
+
+void RunWriter::odometry(const OdometryOutput& o) {
+  odometry_ << formatTumLine(o.t, o.T_W_B) << '\n';
+  ++odometry_lines_;
+}
+
+void RunWriter::keyframe(const KeyframeOutput& k) {
+  keyframes_ << formatTumLine(k.t, k.T_W_B) << '\n';
+  const Quat q(k.T_B_L.linear());
+  const Vec3& p = k.T_B_L.translation();
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", k.t, p.x(), p.y(), p.z(), q.x(), q.y(),
+                q.z(), q.w());
+  extrinsics_ << buf << '\n';
+}
+
+void RunWriter::observability(const ObservabilityOutput& o) {
+  char buf[512];
+  const auto& e = o.eigenvectors;
+  std::snprintf(buf, sizeof(buf), "%.9f,%.6g,%.6g,%.6g,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%d", o.t,
+                o.kappa, o.eigenvalues[0], o.eigenvalues[1], o.eigenvalues[2], e(0, 0), e(1, 0), e(2, 0), e(0, 1),
+                e(1, 1), e(2, 1), e(0, 2), e(1, 2), e(2, 2), o.kappa_schur, o.degenerate ? 1 : 0);
+  observability_ << buf << '\n';
+}
+
+void RunWriter::health(const HealthOutput& h) {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), "%.9f,%s,%.3f,%.3f,%.3f,%.4f,%.4f,%zu,%zu,%zu,%zu,%.4g,%.3f,%.3f,", h.t,
+                toString(h.state), h.imu_rate, h.lidar_rate, h.wheel_rate, h.imu_max_gap, h.lidar_max_gap,
+                h.imu_dropped, h.lidar_dropped, h.scans_processed, h.scans_without_lidar_factor, h.kappa, h.gicp_ms,
+                h.smoother_ms);
+  std::string reason = h.reason;
+  for (char& c : reason) {
+    if (c == ',' || c == '\n') c = ';';
+  }
+  health_ << buf << reason << '\n';
+}
+
+void RunWriter::close() {
+  for (std::ofstream* f : {&odometry_, &keyframes_, &observability_, &extrinsics_, &health_}) {
+    f->flush();
+    if (!*f) throw std::runtime_error("write error in output directory '" + dir_ + "'");
+    f->close();
+  }
+}
+
+}  // namespace lion::cli

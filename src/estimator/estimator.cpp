@@ -1,0 +1,149 @@
+#include "lion/estimator/estimator.h"
+
+#include <spdlog/spdlog.h>
+
+#include <stdexcept>
+
+#include "estimator_impl.h"
+#include "lion/imu/imu_noise_config.h"
+
+namespace lion {
+
+const char* toString(EstimatorMethod m) {
+  switch (m) {
+    case EstimatorMethod::kLion: return "lion";
+    case EstimatorMethod::kScanToScan: return "scan-to-scan";
+  }
+  return "?";
+}
+
+EstimatorMethod parseEstimatorMethod(const std::string& name) {
+  if (name == "lion") return EstimatorMethod::kLion;
+  if (name == "scan-to-scan") return EstimatorMethod::kScanToScan;
+  throw std::invalid_argument("unknown estimator method '" + name + "' (lion | scan-to-scan)");
+}
+
+namespace {
+LionConfig validated(LionConfig c) {
+  validateConfig(c);
+  return c;
+}
+
+ImuPropagatorOptions propagatorOptions(const LionConfig& c) {
+  ImuPropagatorOptions o;
+  o.noise = imuNoiseFromConfig(c.imu);
+  o.g_W = Vec3(0.0, 0.0, -c.imu.gravity);
+  o.max_dt = std::max(0.05, 10.0 / c.imu.rate);
+  return o;
+}
+}  // namespace
+
+Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks cb)
+    : config(validated(c)),
+      method(m),
+      callbacks(std::move(cb)),
+      g_W(0.0, 0.0, -c.imu.gravity),
+      T_B_L_prior(c.extrinsics.T_B_L.toPose()),
+      // A gap is an interval much longer than the nominal period (but at least 50 ms / 0.25 s).
+      imu_guard("IMU", std::max(0.05, 10.0 / c.imu.rate)),
+      lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),
+      wheel_guard("wheel", 0.5),
+      gicp(c.gicp),
+      T_B_L(c.extrinsics.T_B_L.toPose()),
+      propagator(propagatorOptions(c)) {
+  imu_noise = imuNoiseFromConfig(c.imu);
+  health.state = HealthState::kInitializing;
+  health.reason = "waiting for static IMU data";
+}
+
+Estimator::Estimator(const LionConfig& config, EstimatorMethod method, EstimatorCallbacks callbacks)
+    : impl_(std::make_unique<Impl>(config, method, std::move(callbacks))) {}
+
+Estimator::~Estimator() = default;
+
+void Estimator::addImu(const ImuSample& s) {
+  Impl& d = *impl_;
+  if (d.imu_guard.check(s.t, isFinite(s)) != InputVerdict::kAccept) return;
+  const double sat_a = d.config.imu.accel_saturation, sat_w = d.config.imu.gyro_saturation;
+  if (s.acc_B.cwiseAbs().maxCoeff() >= sat_a || s.omega_B.cwiseAbs().maxCoeff() >= sat_w) {
+    d.updateHealth(s.t, "IMU saturated", HealthState::kWarn);
+  }
+  d.imu.push(s);
+  ++d.summary.imu_samples;
+  if (!d.initialized) {
+    d.tryInitialize();
+  } else {
+    d.emitImuOutput(s);
+  }
+  d.processReadyScans(false);
+}
+
+void Estimator::addLidar(const LidarScan& scan) {
+  Impl& d = *impl_;
+  const bool valid = !scan.points.empty();
+  const InputVerdict v = d.lidar_guard.check(scan.stamp, valid);
+  if (v != InputVerdict::kAccept) {
+    if (v == InputVerdict::kInvalid) d.updateHealth(scan.stamp, "empty lidar scan", HealthState::kWarn);
+    return;
+  }
+  ++d.summary.scans;
+  d.pending_scans.push_back(scan);
+  // Bound the queue: with no IMU coming, scans must not pile up.
+  if (d.pending_scans.size() > 50) {
+    if (d.method == EstimatorMethod::kScanToScan && d.imu.empty()) {
+      if (!d.no_imu_mode) spdlog::warn("no IMU data after 50 scans: scan-to-scan runs without IMU (constant-velocity guess)");
+      d.no_imu_mode = true;
+    } else {
+      spdlog::warn("lidar scan at t={:.3f} dropped: IMU data does not reach it (IMU latest t={:.3f})",
+                   d.pending_scans.front().stamp, d.imu.latestTime());
+      d.pending_scans.pop_front();
+      d.updateHealth(scan.stamp, "IMU does not cover the lidar data", HealthState::kError);
+    }
+  }
+  d.processReadyScans(false);
+}
+
+void Estimator::addWheel(const WheelSample& w) {
+  Impl& d = *impl_;
+  d.wheel_guard.check(w.t, isFinite(w));
+}
+
+void Estimator::finish() {
+  Impl& d = *impl_;
+  if (d.method == EstimatorMethod::kScanToScan && d.imu.empty() && !d.pending_scans.empty()) d.no_imu_mode = true;
+  d.processReadyScans(true);
+  d.summary.final_state = d.health.state;
+}
+
+EstimatorSummary Estimator::summary() const {
+  EstimatorSummary s = impl_->summary;
+  const std::size_t n = std::max<std::size_t>(1, s.keyframes);
+  s.mean_frontend_ms = impl_->frontend_ms_sum / static_cast<double>(n);
+  s.mean_backend_ms = impl_->backend_ms_sum / static_cast<double>(n);
+  s.final_state = impl_->health.state;
+  s.initialized = impl_->initialized;
+  s.moving_start = impl_->moving_start;
+  return s;
+}
+
+HealthOutput Estimator::health() const { return impl_->health; }
+
+void Estimator::Impl::updateHealth(double t, const std::string& reason, HealthState state) {
+  const auto& is = imu_guard.stats();
+  const auto& ls = lidar_guard.stats();
+  health.t = t;
+  health.imu_rate = is.rate();
+  health.lidar_rate = ls.rate();
+  health.wheel_rate = wheel_guard.stats().rate();
+  health.imu_max_gap = is.max_gap;
+  health.lidar_max_gap = ls.max_gap;
+  health.imu_dropped = is.duplicates + is.out_of_order + is.invalid;
+  health.lidar_dropped = ls.duplicates + ls.out_of_order + ls.invalid;
+  const bool changed = health.state != state || health.reason != reason;
+  health.state = state;
+  health.reason = reason;
+  if (changed && state != HealthState::kOk) spdlog::warn("health {} at t={:.3f}: {}", toString(state), t, reason);
+  if (changed && callbacks.on_health) callbacks.on_health(health);
+}
+
+}  // namespace lion

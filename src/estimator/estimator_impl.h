@@ -1,0 +1,80 @@
+#pragma once
+// Private state of lion::Estimator (shared by the estimator_*.cpp files).
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "lion/backend/fixed_lag_smoother.h"
+#include "lion/estimator/estimator.h"
+#include "lion/estimator/imu_buffer.h"
+#include "lion/estimator/input_guard.h"
+#include "lion/imu/imu_propagator.h"
+#include "lion/imu/preintegration.h"
+#include "lion/lidar/gicp.h"
+#include "lion/lidar/preprocess.h"
+
+namespace lion {
+
+struct Estimator::Impl {
+  Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks cb);
+
+  // ---- configuration
+  LionConfig config;
+  EstimatorMethod method;
+  EstimatorCallbacks callbacks;
+  Vec3 g_W;
+  ImuNoise imu_noise;
+  Pose T_B_L_prior;
+
+  // ---- input
+  StreamGuard imu_guard, lidar_guard, wheel_guard;
+  ImuBuffer imu;
+  std::deque<LidarScan> pending_scans;   ///< waiting for IMU to cover their end time
+  bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
+
+  // ---- initialization
+  bool initialized = false;
+  bool moving_start = false;
+  double init_time = 0.0;
+  NavState init_state;
+  ImuBias init_bias;
+
+  // ---- LION back-end and front-end
+  std::unique_ptr<FixedLagSmoother> smoother;
+  Gicp gicp;
+  PreprocessedCloudPtr prev_cloud;       ///< target of the next alignment
+  double prev_kf_time = 0.0;
+  bool have_keyframe = false;
+  KeyframeEstimate last_kf;              ///< latest smoothed keyframe
+  Pose T_B_L;                            ///< current extrinsic estimate
+  Mat6 last_kf_cov = Mat6::Identity() * 1e-6;
+
+  // ---- scan-to-scan chain
+  Pose T_W_L_chain = Pose::Identity();
+  Pose last_rel_L = Pose::Identity();    ///< previous T_Lprev_Lcurr
+  double last_rel_dt = 0.0;
+  Vec3 s2s_v_W = Vec3::Zero();
+
+  // ---- IMU-rate output (propagated from the latest keyframe)
+  ImuPropagator propagator;
+
+  // ---- health / stats
+  HealthOutput health;
+  EstimatorSummary summary;
+  double frontend_ms_sum = 0.0, backend_ms_sum = 0.0;
+  std::size_t consecutive_lidar_failures = 0;
+
+  // estimator_init.cpp
+  void tryInitialize();
+  // estimator_scan.cpp
+  void processReadyScans(bool flush);
+  void processScan(const LidarScan& scan);
+  void processScanToScan(const LidarScan& scan, double t_end);
+  // estimator_output.cpp
+  void emitImuOutput(const ImuSample& s);
+  /// Propagates the output from `base` (at base.t) through the IMU already buffered.
+  void restartOutput(const NavState& base, const ImuBias& bias, const Mat6& base_cov);
+  void updateHealth(double t, const std::string& reason, HealthState state);
+};
+
+}  // namespace lion

@@ -1,0 +1,312 @@
+// Lidar scans: IMU pre-integration to the scan end, deskew, GICP against the previous
+// scan, observability, smoother update (LION) or the GICP chain (scan-to-scan).
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "estimator_impl.h"
+#include "lion/imu/interval_integration.h"
+#include "lion/lidar/deskew.h"
+#include "lion/lidar/imu_guess.h"
+#include "lion/lidar/observability.h"
+
+namespace lion {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// Body poses along an interval, for deskewing: (t, T_W_B) at every IMU piece boundary.
+struct PoseTrack {
+  std::vector<std::pair<double, Pose>> knots;
+  Pose at(double t) const {
+    if (knots.empty()) return Pose::Identity();
+    if (t <= knots.front().first) return knots.front().second;
+    if (t >= knots.back().first) return knots.back().second;
+    auto it = std::lower_bound(knots.begin(), knots.end(), t,
+                               [](const std::pair<double, Pose>& k, double x) { return k.first < x; });
+    const auto& b = *it;
+    const auto& a = *(it - 1);
+    const double alpha = (t - a.first) / std::max(1e-12, b.first - a.first);
+    return interpolatePose(a.second, b.second, alpha);
+  }
+};
+
+/// Pre-integrates [a, b] from `start` (imu/interval_integration.h) and records the
+/// predicted body pose at every IMU sample time inside, for deskewing.
+Preintegration integrateInterval(const ImuBuffer& imu, const ImuNoise& noise, const NavState& start,
+                                 const ImuBias& bias, const Vec3& g_W, double a, double b, PoseTrack* track) {
+  Preintegration pre(noise, bias);
+  const auto& samples = imu.samples();
+  if (!track) {
+    lion::integrateInterval(pre, samples.begin(), samples.end(), a, b);
+    return pre;
+  }
+  track->knots.emplace_back(a, start.T_W_B);
+  double from = a;
+  for (const ImuSample& s : samples) {
+    if (s.t <= a) continue;
+    const double to = std::min(s.t, b);
+    lion::integrateInterval(pre, samples.begin(), samples.end(), from, to);
+    track->knots.emplace_back(to, pre.predict(start, bias, g_W).T_W_B);
+    from = to;
+    if (to >= b) break;
+  }
+  if (from < b) {
+    lion::integrateInterval(pre, samples.begin(), samples.end(), from, b);
+    track->knots.emplace_back(b, pre.predict(start, bias, g_W).T_W_B);
+  }
+  return pre;
+}
+
+LidarMotion motionFromTrack(const PoseTrack& track, double t_end, const Pose& T_B_L) {
+  const Pose T_W_Lend_inv = (track.at(t_end) * T_B_L).inverse();
+  return [track, T_W_Lend_inv, T_B_L](double t) { return T_W_Lend_inv * track.at(t) * T_B_L; };
+}
+
+}  // namespace
+
+void Estimator::Impl::processReadyScans(bool flush) {
+  while (!pending_scans.empty()) {
+    const LidarScan& scan = pending_scans.front();
+    const double t_end = scanEndTime(scan);
+    if (no_imu_mode) {
+      processScanToScan(scan, t_end);
+    } else if (!initialized) {
+      if (imu.latestTime() < t_end && !flush) return;
+      // Scans before the end of initialization cannot be placed in W: skipped.
+      spdlog::debug("scan at t={:.3f} before initialization: skipped", scan.stamp);
+    } else if (t_end <= init_time) {
+      spdlog::debug("scan at t={:.3f} ends before the initialization time: skipped", scan.stamp);
+    } else if (imu.latestTime() >= t_end) {
+      if (method == EstimatorMethod::kLion) {
+        processScan(scan);
+      } else {
+        processScanToScan(scan, t_end);
+      }
+    } else if (flush && imu.latestTime() > scan.stamp) {
+      // End of data: the last scan is processed with the IMU held over its last part.
+      if (method == EstimatorMethod::kLion) processScan(scan); else processScanToScan(scan, t_end);
+    } else if (!flush) {
+      return;  // wait for IMU data
+    }
+    pending_scans.pop_front();
+  }
+}
+
+void Estimator::Impl::processScan(const LidarScan& scan) {
+  const auto t_start = Clock::now();
+  const double t_end = scanEndTime(scan);
+  const RangeLimits range{config.lidar.min_range, config.lidar.max_range};
+
+  if (!have_keyframe) {
+    // First keyframe: propagate the initial state to the scan end and start the window.
+    PoseTrack track;
+    const Preintegration pre =
+        integrateInterval(imu, imu_noise, init_state, init_bias, g_W, init_time, t_end, &track);
+    NavState x0 = pre.predict(init_state, init_bias, g_W);
+    x0.t = t_end;
+    PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
+    smoother->initialize(x0, init_bias);
+    last_kf = smoother->latest();
+    prev_cloud = pp.cloud;
+    prev_kf_time = t_end;
+    have_keyframe = true;
+    ++summary.keyframes;
+    restartOutput(last_kf.state, last_kf.bias, last_kf_cov);
+    if (callbacks.on_keyframe) callbacks.on_keyframe({t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, false});
+    updateHealth(t_end, "", HealthState::kOk);
+    return;
+  }
+
+  // IMU from the previous keyframe to this scan's end, from the smoothed previous state.
+  PoseTrack track;
+  const Preintegration pre =
+      integrateInterval(imu, imu_noise, last_kf.state, last_kf.bias, g_W, prev_kf_time, t_end, &track);
+  const NavState predicted = pre.predict(last_kf.state, last_kf.bias, g_W);
+
+  // Front-end: deskew with the IMU motion, GICP from the IMU guess.
+  PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
+  const Pose guess = (last_kf.state.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
+  std::optional<LidarMeasurement> lidar;
+  std::string reject_reason;
+  ObservabilityOutput obs;
+  obs.t = t_end;
+  if (prev_cloud && !prev_cloud->empty() && pp.cloud && !pp.cloud->empty()) {
+    const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
+    const Vec6 dev = boxMinus(guess, r.T_target_source);
+    const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(pp.cloud->size());
+    if (static_cast<int>(r.num_inliers) < config.odometry.min_inliers || ratio < config.odometry.min_inlier_ratio) {
+      reject_reason = "too few GICP inliers (" + std::to_string(r.num_inliers) + ")";
+    } else if (dev.tail<3>().norm() > config.odometry.max_guess_deviation_translation ||
+               dev.head<3>().norm() > config.odometry.max_guess_deviation_rotation) {
+      reject_reason = "GICP result far from the IMU guess";
+    } else if (!r.H.allFinite()) {
+      reject_reason = "GICP Hessian not finite";
+    } else {
+      LidarMeasurement m;
+      m.T_Lprev_Lcurr = r.T_target_source;
+      m.information = 0.5 * (r.H + r.H.transpose()) / config.smoother.lidar_covariance_scale;
+      lidar = m;
+    }
+    // Observability of the aligned scan (its own frame), both variants.
+    ObservabilityConfig oc = config.observability;
+    const ObservabilityResult o = computeObservability(*pp.cloud, oc);
+    oc.metric = (oc.metric == "paper") ? "schur" : "paper";
+    const ObservabilityResult o2 = computeObservability(*pp.cloud, oc);
+    obs.kappa = o.kappa;
+    obs.eigenvalues = o.eigenvalues;
+    obs.eigenvectors = o.eigenvectors;
+    obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
+    obs.degenerate = o.degenerate;
+  } else {
+    reject_reason = "empty scan after preprocessing";
+  }
+  const double frontend_ms = msSince(t_start);
+
+  // Back-end.
+  const auto t_back = Clock::now();
+  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar);
+  const double backend_ms = msSince(t_back);
+  frontend_ms_sum += frontend_ms;
+  backend_ms_sum += backend_ms;
+  ++summary.keyframes;
+  if (!lidar) ++summary.scans_without_lidar_factor;
+
+  if (!res.ok || res.latest.state.v_W.norm() > config.odometry.max_speed || !res.latest.state.T_W_B.matrix().allFinite()) {
+    // Divergence or a rejected keyframe: restart the window from the IMU prediction.
+    spdlog::error("smoother failed at t={:.3f} ({}): re-initializing from the IMU prediction", t_end,
+                  res.ok ? "speed or state out of bounds" : res.message);
+    NavState x = predicted;
+    x.t = t_end;
+    if (x.v_W.norm() > config.odometry.max_speed) x.v_W.setZero();
+    smoother->initialize(x, last_kf.bias);
+    last_kf = smoother->latest();
+    updateHealth(t_end, "smoother re-initialized", HealthState::kError);
+  } else {
+    last_kf = res.latest;
+    T_B_L = res.T_B_L;
+    if (res.covariance_valid) last_kf_cov = res.covariance;
+  }
+  prev_cloud = pp.cloud;
+  prev_kf_time = t_end;
+  imu.dropBefore(t_end - 0.5);
+  restartOutput(last_kf.state, last_kf.bias, last_kf_cov);
+
+  if (lidar) {
+    consecutive_lidar_failures = 0;
+  } else {
+    ++consecutive_lidar_failures;
+  }
+  health.kappa = obs.kappa;
+  health.gicp_ms = frontend_ms;
+  health.smoother_ms = backend_ms;
+  health.scans_processed = summary.keyframes;
+  health.scans_without_lidar_factor = summary.scans_without_lidar_factor;
+  HealthState state = HealthState::kOk;
+  std::string reason;
+  if (!lidar) {
+    state = consecutive_lidar_failures >= static_cast<std::size_t>(config.odometry.max_consecutive_lidar_failures)
+                ? HealthState::kError
+                : HealthState::kWarn;
+    reason = "lidar measurement rejected: " + reject_reason;
+  } else if (lidar_guard.stats().in_gap) {
+    state = HealthState::kWarn;
+    reason = "lidar gap before this scan";
+  } else if (obs.degenerate) {
+    state = HealthState::kWarn;
+    reason = "low observability (kappa above threshold)";
+  }
+  updateHealth(t_end, reason, state);
+  if (callbacks.on_health) callbacks.on_health(health);
+  if (callbacks.on_observability) callbacks.on_observability(obs);
+  if (callbacks.on_keyframe) {
+    callbacks.on_keyframe({t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, lidar.has_value()});
+  }
+}
+
+void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
+  const auto t_start = Clock::now();
+  const RangeLimits range{config.lidar.min_range, config.lidar.max_range};
+  const bool first = !have_keyframe;
+  const double dt = first ? 0.0 : t_end - prev_kf_time;
+
+  LidarMotion motion;
+  Pose guess = Pose::Identity();
+  if (no_imu_mode) {
+    if (first) {
+      initialized = true;
+      T_W_L_chain = T_B_L;  // body starts at identity
+    }
+    // Constant velocity: the previous relative motion, as a twist over time.
+    const Pose rel = last_rel_L;
+    const double rel_dt = last_rel_dt;
+    guess = constantVelocityGuess(rel, rel_dt, dt);
+    if (rel_dt > 0.0 && config.preprocess.deskew) {
+      const Vec6 xi = logSE3(rel) / rel_dt;  // per second, in L
+      motion = [xi, t_end](double t) { return expSE3(xi * (t - t_end)); };
+    }
+  } else {
+    NavState start;
+    start.T_W_B = first ? init_state.T_W_B : T_W_L_chain * T_B_L.inverse();
+    start.v_W = first ? init_state.v_W : s2s_v_W;
+    const double t_from = first ? init_time : prev_kf_time;
+    PoseTrack track;
+    const Preintegration pre = integrateInterval(imu, imu_noise, start, init_bias, g_W, t_from, t_end, &track);
+    const NavState predicted = pre.predict(start, init_bias, g_W);
+    motion = motionFromTrack(track, t_end, T_B_L);
+    if (first) {
+      T_W_L_chain = predicted.T_W_B * T_B_L;
+    } else {
+      guess = (start.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
+    }
+  }
+  PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motion);
+
+  bool used = false;
+  ObservabilityOutput obs;
+  obs.t = t_end;
+  if (!first && prev_cloud && !prev_cloud->empty() && pp.cloud && !pp.cloud->empty()) {
+    const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
+    const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(pp.cloud->size());
+    Pose rel = guess;
+    if (static_cast<int>(r.num_inliers) >= config.odometry.min_inliers && ratio >= config.odometry.min_inlier_ratio) {
+      rel = r.T_target_source;
+      used = true;
+    }
+    const Vec3 p_before = (T_W_L_chain * T_B_L.inverse()).translation();
+    T_W_L_chain = T_W_L_chain * rel;
+    T_W_L_chain.linear() = orthonormalize(T_W_L_chain.linear());  // no drift off SO(3) over long chains
+    const Vec3 p_after = (T_W_L_chain * T_B_L.inverse()).translation();
+    s2s_v_W = dt > 0.0 ? Vec3((p_after - p_before) / dt) : Vec3::Zero();
+    last_rel_L = rel;
+    last_rel_dt = dt;
+    const ObservabilityResult o = computeObservability(*pp.cloud, config.observability);
+    obs.kappa = o.kappa;
+    obs.eigenvalues = o.eigenvalues;
+    obs.eigenvectors = o.eigenvectors;
+    obs.degenerate = o.degenerate;
+  }
+  prev_cloud = pp.cloud;
+  prev_kf_time = t_end;
+  have_keyframe = true;
+  imu.dropBefore(t_end - 0.5);
+  ++summary.keyframes;
+  if (!first && !used) ++summary.scans_without_lidar_factor;
+  frontend_ms_sum += msSince(t_start);
+
+  // Scan-to-scan outputs at the scan rate.
+  OdometryOutput out;
+  out.t = t_end;
+  out.T_W_B = T_W_L_chain * T_B_L.inverse();
+  out.v_W = s2s_v_W;
+  out.health = used || first ? HealthState::kOk : HealthState::kWarn;
+  ++summary.odometry_outputs;
+  if (callbacks.on_odometry) callbacks.on_odometry(out);
+  if (callbacks.on_observability && !first) callbacks.on_observability(obs);
+  if (callbacks.on_keyframe) callbacks.on_keyframe({t_end, out.T_W_B, out.v_W, init_bias, T_B_L, used});
+  updateHealth(t_end, used || first ? "" : "GICP rejected: constant-velocity/IMU guess used", out.health);
+}
+
+}  // namespace lion

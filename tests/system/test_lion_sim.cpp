@@ -1,0 +1,162 @@
+// LION end to end on the simulator (the oracle): accuracy against ground truth, IMU-rate
+// output, determinism, and recovery from bad input (NaN points, empty scans, a 1 s lidar
+// gap, a 0.5 s IMU gap, out-of-order and duplicated timestamps).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sim_run.h"
+
+namespace lion::test {
+namespace {
+
+constexpr double kDuration = 30.0;  // 2 s static, then ~20 m down the shaft
+
+const sim::Scenario& mine() {
+  static const sim::Scenario s = loadTestScenario("arch-coal-mine");
+  return s;
+}
+
+TEST(LionSim, TracksGroundTruthAtImuRate) {
+  const SimRun run = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion);
+  ASSERT_TRUE(run.summary.initialized);
+  EXPECT_FALSE(run.summary.moving_start);
+  // One output per IMU sample after initialization (1 s of static data).
+  EXPECT_GT(run.odometry.size(), run.imu_sent - 250);
+  EXPECT_LE(run.odometry.size(), run.imu_sent);
+  EXPECT_GT(run.summary.keyframes, static_cast<std::size_t>(10 * (kDuration - 2)));
+  EXPECT_LT(run.summary.scans_without_lidar_factor, run.summary.keyframes / 10);
+  const EvalResult e = evaluateRun(run.gt, run.odometry);
+  std::printf("LION on arch-coal-mine %.0f s: path %.1f m, t(m) %.3f, t(%%) %.2f, R(rad) %.4f, final %.3f m\n",
+              kDuration, e.paper.path_length, e.paper.t_m, e.paper.t_percent, e.paper.R_rad,
+              e.paper.final_position_error);
+  EXPECT_GT(e.paper.path_length, 10.0);
+  // Regression bound, not the 3 % target: in this feature-poor shaft scan-to-scan
+  // GICP slips (under-estimates motion along the axis by ~5 %), and a constant-speed slip
+  // is not observable by the IMU (measured 2026-12-13: 5.6 % over 40 s).
+  EXPECT_LT(e.paper.t_percent, 8.0);
+  EXPECT_LT(e.paper.R_rad, 0.02);
+  // Output stamps strictly increasing (causal, one per IMU sample).
+  for (std::size_t i = 1; i < run.odometry.size(); ++i) ASSERT_GT(run.odometry[i].t, run.odometry[i - 1].t);
+}
+
+TEST(LionSim, ScanToScanRunsAndIsWorseThanLion) {
+  const SimRun s2s = runOnSimulation(mine(), kDuration, EstimatorMethod::kScanToScan);
+  const SimRun lion = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion);
+  const EvalResult es = evaluateRun(s2s.gt, s2s.odometry);
+  const EvalResult el = evaluateRun(lion.gt, lion.odometry);
+  std::printf("scan-to-scan t(%%) %.2f R %.4f | LION t(%%) %.2f R %.4f\n", es.paper.t_percent, es.paper.R_rad,
+              el.paper.t_percent, el.paper.R_rad);
+  EXPECT_GT(s2s.summary.keyframes, 200u);
+  EXPECT_LT(es.paper.t_percent, 20.0);  // a working chain, not a lost one
+  EXPECT_LT(el.paper.t_percent, es.paper.t_percent);
+}
+
+TEST(LionSim, Deterministic) {
+  const SimRun a = runOnSimulation(mine(), 8.0, EstimatorMethod::kLion);
+  const SimRun b = runOnSimulation(mine(), 8.0, EstimatorMethod::kLion);
+  ASSERT_EQ(a.odometry.size(), b.odometry.size());
+  for (std::size_t i = 0; i < a.odometry.size(); ++i) {
+    ASSERT_EQ(a.odometry[i].t, b.odometry[i].t);
+    ASSERT_TRUE(a.odometry[i].T.matrix() == b.odometry[i].T.matrix()) << i;
+  }
+}
+
+bool sawHealth(const SimRun& run, HealthState state, const std::string& reason_part) {
+  for (const auto& h : run.health) {
+    if (h.state == state && h.reason.find(reason_part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// Each fault happens once mid-run; afterwards the output must continue and stay accurate.
+TEST(LionSim, RecoversFromBadInput) {
+  const double t0 = mine().start_time;
+  bool sent_empty = false;
+  const Mutator faults = [&](sim::SimMessage& m) {
+    const double t = m.t - t0;
+    if (m.kind == sim::SimMessage::Kind::kLidar) {
+      if (t > 8.0 && t < 9.0) {  // NaN points in every scan of this second
+        for (std::size_t i = 0; i < m.lidar.points.size(); i += 7) m.lidar.points[i].p_L.x() = std::nanf("");
+      }
+      if (t > 10.0 && !sent_empty) {  // one empty scan
+        sent_empty = true;
+        m.lidar.points.clear();
+      }
+      if (t > 12.0 && t < 13.0) return false;  // a 1 s lidar gap
+    }
+    if (m.kind == sim::SimMessage::Kind::kImu) {
+      if (t > 16.0 && t < 16.5) return false;  // a 0.5 s IMU gap
+    }
+    return true;
+  };
+  SimRun run = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion, {}, faults);
+  ASSERT_TRUE(run.summary.initialized);
+  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "empty lidar scan"));
+  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "lidar gap"));
+  // Output continues to the end of the data.
+  ASSERT_FALSE(run.odometry.empty());
+  EXPECT_GT(run.odometry.back().t, t0 + kDuration - 0.1);
+  // The IMU gap: no output inside it, output again after it.
+  bool after_gap = false;
+  for (const auto& o : run.odometry) {
+    const double t = o.t - t0;
+    EXPECT_FALSE(t > 16.01 && t < 16.49) << t;
+    after_gap |= t > 16.5 && t < 16.6;
+  }
+  EXPECT_TRUE(after_gap);
+  // Health is OK again at the end, and the trajectory is still good.
+  EXPECT_EQ(run.health.back().state, HealthState::kOk) << run.health.back().reason;
+  const EvalResult e = evaluateRun(run.gt, run.odometry);
+  std::printf("with faults: t(%%) %.2f, final error %.3f m\n", e.paper.t_percent, e.paper.final_position_error);
+  EXPECT_LT(e.paper.t_percent, 9.0);
+}
+
+TEST(LionSim, DropsOutOfOrderAndDuplicateImu) {
+  // Feed a short run with every 50th IMU sample repeated and every 80th sent late.
+  sim::SimulatorOptions so;
+  so.duration = 10.0;
+  sim::Simulator simulator(mine(), so);
+  LionConfig config = sim::calibrationConfig(simulator);
+  std::size_t outputs = 0;
+  EstimatorCallbacks cb;
+  double last_t = -1.0;
+  bool monotonic = true;
+  cb.on_odometry = [&](const OdometryOutput& o) {
+    monotonic &= o.t > last_t;
+    last_t = o.t;
+    ++outputs;
+  };
+  Estimator est(config, EstimatorMethod::kLion, cb);
+  sim::SimMessage m;
+  std::size_t n = 0;
+  ImuSample held;
+  bool holding = false;
+  while (simulator.next(m)) {
+    if (m.kind == sim::SimMessage::Kind::kImu) {
+      ++n;
+      est.addImu(m.imu);
+      if (n % 50 == 0) est.addImu(m.imu);  // duplicate
+      if (holding) {
+        est.addImu(held);  // late: older than the sample just sent
+        holding = false;
+      }
+      if (n % 80 == 0) {
+        held = m.imu;
+        held.t -= 0.002;
+        holding = true;
+      }
+    } else if (m.kind == sim::SimMessage::Kind::kLidar) {
+      est.addLidar(m.lidar);
+    }
+  }
+  est.finish();
+  const HealthOutput h = est.health();
+  EXPECT_TRUE(monotonic);
+  EXPECT_GT(outputs, 1500u);
+  EXPECT_GE(h.imu_dropped, n / 50 + n / 80 - 2);
+}
+
+}  // namespace
+}  // namespace lion::test
