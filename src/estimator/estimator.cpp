@@ -68,6 +68,7 @@ void Estimator::addImu(const ImuSample& s) {
   if (s.acc_B.cwiseAbs().maxCoeff() >= sat_a || s.omega_B.cwiseAbs().maxCoeff() >= sat_w) {
     d.updateHealth(s.t, "IMU saturated", HealthState::kWarn);
   }
+  if (d.imu_guard.stats().in_gap) d.updateHealth(s.t, "IMU gap", HealthState::kWarn);
   d.imu.push(s);
   ++d.summary.imu_samples;
   if (!d.initialized) {
@@ -87,7 +88,7 @@ void Estimator::addLidar(const LidarScan& scan) {
     return;
   }
   ++d.summary.scans;
-  d.pending_scans.push_back(scan);
+  d.pending_scans.push_back({scan, d.lidar_guard.stats().in_gap});
   // Bound the queue: with no IMU coming, scans must not pile up.
   if (d.pending_scans.size() > 50) {
     if (d.method == EstimatorMethod::kScanToScan && d.imu.empty()) {
@@ -95,7 +96,7 @@ void Estimator::addLidar(const LidarScan& scan) {
       d.no_imu_mode = true;
     } else {
       spdlog::warn("lidar scan at t={:.3f} dropped: IMU data does not reach it (IMU latest t={:.3f})",
-                   d.pending_scans.front().stamp, d.imu.latestTime());
+                   d.pending_scans.front().scan.stamp, d.imu.latestTime());
       d.pending_scans.pop_front();
       d.updateHealth(scan.stamp, "IMU does not cover the lidar data", HealthState::kError);
     }

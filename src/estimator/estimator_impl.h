@@ -29,7 +29,11 @@ struct Estimator::Impl {
   // ---- input
   StreamGuard imu_guard, lidar_guard, wheel_guard;
   ImuBuffer imu;
-  std::deque<LidarScan> pending_scans;   ///< waiting for IMU to cover their end time
+  struct PendingScan {
+    LidarScan scan;
+    bool after_gap = false;              ///< a lidar gap preceded this scan
+  };
+  std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
 
   // ---- initialization
@@ -68,7 +72,7 @@ struct Estimator::Impl {
   void tryInitialize();
   // estimator_scan.cpp
   void processReadyScans(bool flush);
-  void processScan(const LidarScan& scan);
+  void processScan(const LidarScan& scan, bool after_gap);
   void processScanToScan(const LidarScan& scan, double t_end);
   // estimator_output.cpp
   void emitImuOutput(const ImuSample& s);

@@ -69,7 +69,8 @@ LidarMotion motionFromTrack(const PoseTrack& track, double t_end, const Pose& T_
 
 void Estimator::Impl::processReadyScans(bool flush) {
   while (!pending_scans.empty()) {
-    const LidarScan& scan = pending_scans.front();
+    const LidarScan& scan = pending_scans.front().scan;
+    const bool after_gap = pending_scans.front().after_gap;
     const double t_end = scanEndTime(scan);
     if (no_imu_mode) {
       processScanToScan(scan, t_end);
@@ -81,13 +82,13 @@ void Estimator::Impl::processReadyScans(bool flush) {
       spdlog::debug("scan at t={:.3f} ends before the initialization time: skipped", scan.stamp);
     } else if (imu.latestTime() >= t_end) {
       if (method == EstimatorMethod::kLion) {
-        processScan(scan);
+        processScan(scan, after_gap);
       } else {
         processScanToScan(scan, t_end);
       }
     } else if (flush && imu.latestTime() > scan.stamp) {
       // End of data: the last scan is processed with the IMU held over its last part.
-      if (method == EstimatorMethod::kLion) processScan(scan); else processScanToScan(scan, t_end);
+      if (method == EstimatorMethod::kLion) processScan(scan, after_gap); else processScanToScan(scan, t_end);
     } else if (!flush) {
       return;  // wait for IMU data
     }
@@ -95,7 +96,7 @@ void Estimator::Impl::processReadyScans(bool flush) {
   }
 }
 
-void Estimator::Impl::processScan(const LidarScan& scan) {
+void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   const auto t_start = Clock::now();
   const double t_end = scanEndTime(scan);
   const RangeLimits range{config.lidar.min_range, config.lidar.max_range};
@@ -211,7 +212,7 @@ void Estimator::Impl::processScan(const LidarScan& scan) {
                 ? HealthState::kError
                 : HealthState::kWarn;
     reason = "lidar measurement rejected: " + reject_reason;
-  } else if (lidar_guard.stats().in_gap) {
+  } else if (after_gap) {
     state = HealthState::kWarn;
     reason = "lidar gap before this scan";
   } else if (obs.degenerate) {
