@@ -27,8 +27,8 @@ import json, sys
 m, path = sys.argv[1], sys.argv[2]
 j = json.load(open(path))
 p = j["paper"]
-ate = j.get("ate", {}).get("rmse", float("nan"))
-print(f"{m:<14s} {p['t_m']:10.3f} {p['t_percent']:8.2f} {p['R_rad']:9.4f} {p['final_position_error']:12.3f} {ate:9.3f}")
+ate = j["ate"]["translation_m"]["rmse"]
+print(f"{m:<14s} {p['t_m']:10.3f} {p['t_percent']:8.2f} {p['R_rad']:9.4f} {p['final_position_error_m']:12.3f} {ate:9.3f}")
 PY
 done
 echo
