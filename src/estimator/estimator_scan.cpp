@@ -60,6 +60,17 @@ Preintegration integrateInterval(const ImuBuffer& imu, const ImuNoise& noise, co
   return pre;
 }
 
+/// True when two consecutive IMU samples bounding part of [a, b] are more than gap apart.
+bool imuGapWithin(const ImuBuffer& imu, double a, double b, double gap) {
+  const auto& samples = imu.samples();
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (samples[i].t <= a) continue;
+    if (samples[i - 1].t >= b) break;
+    if (samples[i].t - samples[i - 1].t > gap) return true;
+  }
+  return false;
+}
+
 LidarMotion motionFromTrack(const PoseTrack& track, double t_end, const Pose& T_B_L) {
   const Pose T_W_Lend_inv = (track.at(t_end) * T_B_L).inverse();
   return [track, T_W_Lend_inv, T_B_L](double t) { return T_W_Lend_inv * track.at(t) * T_B_L; };
@@ -122,9 +133,20 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   }
 
   // IMU from the previous keyframe to this scan's end, from the smoothed previous state.
+  // Across an IMU gap the readings are interpolated, not measured: the factor's noise is
+  // inflated there, so a made-up acceleration cannot pin a wrong velocity (which the lidar
+  // could not correct along a shaft).
+  ImuNoise noise = imu_noise;
+  if (imuGapWithin(imu, prev_kf_time, t_end, imu_guard.gapThreshold())) {
+    constexpr double kGapNoiseInflation = 30.0;
+    noise.accel_noise_density *= kGapNoiseInflation;
+    noise.gyro_noise_density *= kGapNoiseInflation;
+    spdlog::warn("IMU gap inside keyframe interval [{:.3f}, {:.3f}]: IMU factor noise inflated x{}", prev_kf_time, t_end,
+                 kGapNoiseInflation);
+  }
   PoseTrack track;
   const Preintegration pre =
-      integrateInterval(imu, imu_noise, last_kf.state, last_kf.bias, g_W, prev_kf_time, t_end, &track);
+      integrateInterval(imu, noise, last_kf.state, last_kf.bias, g_W, prev_kf_time, t_end, &track);
   const NavState predicted = pre.predict(last_kf.state, last_kf.bias, g_W);
 
   // Front-end: deskew with the IMU motion, GICP from the IMU guess.

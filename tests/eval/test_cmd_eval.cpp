@@ -34,7 +34,9 @@ class CmdEval : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!std::filesystem::exists(LION_CLI)) GTEST_SKIP() << "the lion CLI is not built: " << LION_CLI;
-    dir_ = std::filesystem::path(LION_BINARY_DIR) / "test_cmd_eval";
+    // One directory per test: ctest runs tests in parallel.
+    dir_ = std::filesystem::path(LION_BINARY_DIR) / "test_cmd_eval" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::create_directories(dir_);
   }
   std::string path(const char* name) const { return (dir_ / name).string(); }

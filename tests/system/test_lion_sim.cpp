@@ -34,7 +34,7 @@ TEST(LionSim, TracksGroundTruthAtImuRate) {
   EXPECT_GT(e.paper.path_length, 10.0);
   // Regression bound, not the 3 % target: in this feature-poor shaft scan-to-scan
   // GICP slips (under-estimates motion along the axis by ~5 %), and a constant-speed slip
-  // is not observable by the IMU (measured 2026-12-13: 5.6 % over 40 s).
+  // is not observable by the IMU (measured 2026-12-13: 5.82 % over 30 s).
   EXPECT_LT(e.paper.t_percent, 8.0);
   EXPECT_LT(e.paper.R_rad, 0.02);
   // Output stamps strictly increasing (causal, one per IMU sample).
@@ -51,7 +51,7 @@ TEST(LionSim, ScanToScanRunsAndLionHoldsAttitudeBetter) {
   EXPECT_GT(s2s.summary.keyframes, 200u);
   EXPECT_LT(es.paper.t_percent, 20.0);  // a working chain, not a lost one
   // The IMU keeps LION's attitude gravity-aligned: clearly better than the GICP chain.
-  // (Translation: on this 30 s shaft both slip alike, measured 5.39 % vs 5.34 %; the
+  // (Translation: on this 30 s shaft both slip alike, measured 5.82 % vs 5.46 %; the
   // issue's "LION below scan-to-scan" is reported on the long runs, not asserted here.)
   EXPECT_LT(el.paper.R_rad, 0.5 * es.paper.R_rad);
 }
