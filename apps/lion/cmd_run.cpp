@@ -25,16 +25,7 @@ void runEstimator(const RunOptions& o) {
   const lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   const lion::EstimatorMethod method = lion::parseEstimatorMethod(o.method);
 
-  lion::BagReaderOptions ro;
-  ro.imu_topic = config.imu.topic;
-  ro.lidar_topic = config.lidar.topic;
-  ro.wheel_topic = config.wheel.topic;
-  ro.cloud.time_field = config.lidar.time_field;
-  ro.cloud.min_range = config.lidar.min_range;
-  ro.cloud.max_range = config.lidar.max_range;
-  ro.cloud.derive_time_from_azimuth = config.lidar.derive_time_from_azimuth;
-  ro.cloud.sweep_period = 1.0 / config.lidar.rate;
-  lion::BagReader reader(o.bag, ro);
+  lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));
 
   lion::cli::RunWriter writer(o.out);
   lion::EstimatorCallbacks cb;

@@ -1,4 +1,5 @@
 #include "lion/baselines/wio.h"
+#include "lion/imu/imu_noise_config.h"
 
 #include <spdlog/spdlog.h>
 
@@ -19,15 +20,6 @@ bool finiteSample(const WheelSample& s) {
          std::isfinite(s.var_v_forward) && std::isfinite(s.var_yaw_rate);
 }
 
-ImuNoise toNoise(const ImuConfig& c) {
-  ImuNoise n;
-  n.accel_noise_density = c.accel_noise_density;
-  n.gyro_noise_density = c.gyro_noise_density;
-  n.accel_random_walk = c.accel_random_walk;
-  n.gyro_random_walk = c.gyro_random_walk;
-  return n;
-}
-
 }  // namespace
 
 WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuConfig& imu,
@@ -35,7 +27,7 @@ WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuC
     : config_(config),
       imu_config_(imu),
       T_B_O_(T_B_wheel ? *T_B_wheel : config.T_B_wheel.toPose()),
-      ekf_(toNoise(imu), Vec3(0.0, 0.0, -imu.gravity), T_B_O_) {
+      ekf_(imuNoiseFromConfig(imu), Vec3(0.0, 0.0, -imu.gravity), T_B_O_) {
   validateConfig(config_);
   validateConfig(imu_config_);
 }
