@@ -43,7 +43,6 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       method(m),
       callbacks(std::move(cb)),
       g_W(0.0, 0.0, -c.imu.gravity),
-      T_B_L_prior(c.extrinsics.T_B_L.toPose()),
       // A gap is an interval much longer than the nominal period (but at least 50 ms / 0.25 s).
       imu_guard("IMU", std::max(0.05, 10.0 / c.imu.rate)),
       lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),

@@ -24,7 +24,6 @@ struct Estimator::Impl {
   EstimatorCallbacks callbacks;
   Vec3 g_W;
   ImuNoise imu_noise;
-  Pose T_B_L_prior;
 
   // ---- input
   StreamGuard imu_guard, lidar_guard, wheel_guard;

@@ -91,15 +91,13 @@ void Estimator::Impl::processReadyScans(bool flush) {
       spdlog::debug("scan at t={:.3f} before initialization: skipped", scan.stamp);
     } else if (t_end <= init_time) {
       spdlog::debug("scan at t={:.3f} ends before the initialization time: skipped", scan.stamp);
-    } else if (imu.latestTime() >= t_end) {
+    } else if (imu.latestTime() >= t_end || (flush && imu.latestTime() > scan.stamp)) {
+      // At the end of data the last scan is processed with the IMU held over its last part.
       if (method == EstimatorMethod::kLion) {
         processScan(scan, after_gap);
       } else {
         processScanToScan(scan, t_end);
       }
-    } else if (flush && imu.latestTime() > scan.stamp) {
-      // End of data: the last scan is processed with the IMU held over its last part.
-      if (method == EstimatorMethod::kLion) processScan(scan, after_gap); else processScanToScan(scan, t_end);
     } else if (!flush) {
       return;  // wait for IMU data
     }
