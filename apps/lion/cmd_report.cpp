@@ -1,0 +1,65 @@
+// lion report DIR [--gt FILE] [--calibration FILE] [--kappa-threshold K] [--out FILE]:
+// one self-contained HTML page with the paper's figures remade on a directory of runs
+// (DIR/<method>/odometry.tum ...). Prints the absolute path of the page.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "command.h"
+#include "lion/eval/report.h"
+
+namespace {
+
+struct ReportCliOptions {
+  std::string dir;
+  std::string out;
+  double kappa_threshold = 0.0;
+  lion::ReportOptions report;
+};
+
+lion::cli::CommandRegistrar reg(70, [](CLI::App& app) {
+  auto opts = std::make_shared<ReportCliOptions>();
+  auto* sub = app.add_subcommand("report", "Write an HTML report (the paper's figures) for a directory of runs");
+  sub->add_option("dir", opts->dir, "Directory with one subdirectory per method (each with an odometry.tum)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--gt", opts->report.gt_file, "Ground truth (TUM); default DIR/groundtruth.tum or DIR/sim/groundtruth.tum")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--calibration", opts->report.calibration_file,
+                  "LionConfig YAML with the true extrinsic and the kappa threshold; default DIR/sim/calibration.yaml")
+      ->check(CLI::ExistingFile);
+  auto* kappa = sub->add_option("--kappa-threshold", opts->kappa_threshold,
+                                "Threshold line on the kappa plot (default: the calibration's)")
+                    ->check(CLI::PositiveNumber);
+  sub->add_option("--out", opts->out, "Output HTML file; default DIR/report.html");
+  sub->add_option("--max-points", opts->report.max_points, "Points per plotted curve (longer series are decimated)")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1000000));
+  sub->add_option("--max-dt", opts->report.eval.max_time_difference, "Association tolerance [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--rpe-delta", opts->report.eval.rpe_delta, "RPE distance along the ground-truth path [m]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->callback([opts, kappa] {
+    if (kappa->count() > 0) opts->report.kappa_threshold = opts->kappa_threshold;
+    lion::validateConfig(opts->report.eval);
+    const std::string out =
+        opts->out.empty() ? (std::filesystem::path(opts->dir) / "report.html").string() : opts->out;
+    try {
+      const lion::ReportData data = lion::loadReportData(opts->dir, opts->report);
+      lion::writeReportFile(out, lion::renderReportHtml(data, opts->report));
+      std::string names;
+      for (const auto& m : data.methods) names += " " + m.name;
+      spdlog::info("lion report: {} method(s):{}", data.methods.size(), names);
+    } catch (const std::runtime_error& e) {
+      throw lion::cli::CommandFailure(std::string("lion report: ") + e.what());
+    }
+    std::cout << std::filesystem::absolute(out).lexically_normal().string() << "\n";
+  });
+});
+
+}  // namespace
