@@ -57,3 +57,39 @@ endif()
 if(LION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# ---- lion_node: LION as a ROS1 node (apps/lion_node, README "ROS node") ----------------
+# The ROS-free parts (reorder buffer, keyframe cloud) are a library that tests/ros links
+# whether or not roscpp is there; the node itself is built when roscpp is found.
+add_library(lion_node_core STATIC apps/lion_node/reorder_buffer.cpp apps/lion_node/keyframe_cloud.cpp)
+target_include_directories(lion_node_core PUBLIC ${CMAKE_SOURCE_DIR}/apps/lion_node)
+target_link_libraries(lion_node_core PUBLIC lion_io lion_lidar lion_estimator)
+lion_warnings(lion_node_core)
+if(TARGET lion_roscpp)
+  add_executable(lion_node apps/lion_node/main.cpp apps/lion_node/lion_node.cpp apps/lion_node/node_settings.cpp
+                           apps/lion_node/ros_outputs.cpp)
+  target_link_libraries(lion_node PRIVATE lion_node_core ${LION_ALL_MODULES} lion_roscpp)
+  lion_warnings(lion_node)
+  set_target_properties(lion_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  # A ROS package "lion" in the build tree, so roslaunch finds the node without catkin:
+  # ROS_PACKAGE_PATH=<build>/ros roslaunch launch/lion.launch
+  configure_file(apps/lion_node/package.xml ${CMAKE_BINARY_DIR}/ros/lion/package.xml COPYONLY)
+  file(CREATE_LINK ${CMAKE_BINARY_DIR}/bin/lion_node ${CMAKE_BINARY_DIR}/ros/lion/lion_node SYMBOLIC)
+elseif(LION_BUILD_ROS_NODE)
+  message(STATUS "lion_node: roscpp or diagnostic_msgs not found; the ROS node is not built")
+endif()
+if(LION_BUILD_TESTS)
+  if(TARGET test_ros)
+    target_link_libraries(test_ros PRIVATE lion_node_core)
+  endif()
+  # A real roscore + lion_node + rosbag play/record (tests/ros/ros_node_test.py).
+  if(TARGET lion_node)
+    set(LION_ROS_TEST_ARGS --lion $<TARGET_FILE:lion> --node $<TARGET_FILE:lion_node>)
+  else()
+    set(LION_ROS_TEST_ARGS --skip "lion_node was not built (roscpp not found at configure time)")
+  endif()
+  add_test(NAME ros_node_live
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/ros/ros_node_test.py ${LION_ROS_TEST_ARGS}
+                   --work ${CMAKE_BINARY_DIR}/ros_node_test)
+  set_tests_properties(ros_node_live PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()

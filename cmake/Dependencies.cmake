@@ -28,3 +28,15 @@ target_link_libraries(lion_ros_msgs INTERFACE
 
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+
+# lion_node (LION_BUILD_ROS_NODE): roscpp and diagnostic_msgs, when present (Debian's
+# libroscpp-dev, libdiagnostic-msgs-dev). Included as SYSTEM so -Werror stays on our code.
+if(LION_BUILD_ROS_NODE)
+  find_package(roscpp QUIET)
+  find_package(diagnostic_msgs QUIET)
+  if(roscpp_FOUND AND diagnostic_msgs_FOUND)
+    add_library(lion_roscpp INTERFACE)
+    target_include_directories(lion_roscpp SYSTEM INTERFACE ${roscpp_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
+    target_link_libraries(lion_roscpp INTERFACE ${roscpp_LIBRARIES} lion_ros_msgs)
+  endif()
+endif()

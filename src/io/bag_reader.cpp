@@ -5,15 +5,13 @@
 #include <rosbag/view.h>
 #include <spdlog/spdlog.h>
 
-#include <nav_msgs/Odometry.h>
-#include <sensor_msgs/Imu.h>
-
 #include <cmath>
 #include <algorithm>
 #include <set>
 
 #include "bag_common.h"
 #include "lion/config/lion_config.h"
+#include "lion/io/ros_convert.h"
 
 namespace lion {
 namespace {
@@ -35,17 +33,6 @@ struct Later {
     return a.stamp_ns != b.stamp_ns ? a.stamp_ns > b.stamp_ns : a.seq > b.seq;
   }
 };
-
-bool sameFields(const std::vector<CloudField>& a, const std::vector<CloudField>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].name != b[i].name || a[i].offset != b[i].offset || a[i].datatype != b[i].datatype ||
-        a[i].count != b[i].count) {
-      return false;
-    }
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -81,8 +68,7 @@ struct BagReader::Impl {
   std::map<std::string, std::int64_t> last_emitted_per_topic;
   BagReadStats stats;
 
-  std::unique_ptr<PointCloudLayout> layout;
-  std::vector<CloudField> layout_fields;
+  std::unique_ptr<CloudDecoder> clouds;  ///< layout detected once per field table
 
   std::string where(const std::string& topic) const {
     return "bag '" + path + "', topic " + topic + ", message #" + std::to_string(read_count);
@@ -165,37 +151,25 @@ struct BagReader::Impl {
     switch (kind) {
       case SensorMessage::Kind::kImu: {
         const auto msg = detail::deserializeMessage<sensor_msgs::Imu>(bytes);
-        out.t = detail::stampOrRecordTime(msg.header.stamp, m.getTime());
-        out.imu.t = out.t;
-        out.imu.acc_B = Vec3(msg.linear_acceleration.x, msg.linear_acceleration.y, msg.linear_acceleration.z);
-        out.imu.omega_B = Vec3(msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z);
+        out.t = stampSeconds(msg.header.stamp, m.getTime());
+        out.imu = imuFromMsg(msg, out.t);
         break;
       }
       case SensorMessage::Kind::kWheel: {
         const auto msg = detail::deserializeMessage<nav_msgs::Odometry>(bytes);
-        out.t = detail::stampOrRecordTime(msg.header.stamp, m.getTime());
-        out.wheel.t = out.t;
-        out.wheel.v_forward = msg.twist.twist.linear.x;
-        out.wheel.yaw_rate = msg.twist.twist.angular.z;
-        const double var_v = msg.twist.covariance[0], var_w = msg.twist.covariance[35];
-        out.wheel.var_v_forward = var_v > 0.0 ? var_v : options.wheel_speed_noise * options.wheel_speed_noise;
-        out.wheel.var_yaw_rate = var_w > 0.0 ? var_w : options.wheel_yaw_rate_noise * options.wheel_yaw_rate_noise;
+        out.t = stampSeconds(msg.header.stamp, m.getTime());
+        out.wheel = wheelFromMsg(msg, out.t, options.wheel_speed_noise, options.wheel_yaw_rate_noise);
         break;
       }
       case SensorMessage::Kind::kLidar: {
         detail::checkSerializedPointCloud2(bytes);
         auto msg = detail::deserializeMessage<sensor_msgs::PointCloud2>(bytes);
         bytes.clear();
-        const double stamp = detail::stampOrRecordTime(msg.header.stamp, m.getTime());
-        RawPointCloud raw = detail::toRawPointCloud(std::move(msg));
+        const double stamp = stampSeconds(msg.header.stamp, m.getTime());
+        RawPointCloud raw = rawCloudFromMsg(std::move(msg));
         raw.stamp = stamp;
-        if (!layout || !sameFields(layout_fields, raw.fields)) {
-          if (layout) spdlog::warn("{}: the point field table changed; detecting the layout again", where(m.getTopic()));
-          layout = std::make_unique<PointCloudLayout>(detectLayout(raw, options.cloud));
-          layout_fields = raw.fields;
-          spdlog::debug("{}: {}", m.getTopic(), layout->describe());
-        }
-        out.lidar = decodePointCloud(raw, *layout, options.cloud);
+        if (!clouds) clouds = std::make_unique<CloudDecoder>(options.cloud);
+        out.lidar = clouds->decode(raw, where(m.getTopic()));
         out.t = raw.stamp;
         stats.dropped_points += out.lidar.dropped_invalid;
         break;
@@ -266,6 +240,6 @@ bool BagReader::next(SensorMessage& out) {
 
 const BagReadStats& BagReader::stats() const { return impl_->stats; }
 
-const PointCloudLayout* BagReader::lidarLayout() const { return impl_->layout.get(); }
+const PointCloudLayout* BagReader::lidarLayout() const { return impl_->clouds ? impl_->clouds->layout() : nullptr; }
 
 }  // namespace lion

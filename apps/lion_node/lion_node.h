@@ -1,0 +1,92 @@
+#pragma once
+/// lion_node: LION on live ROS1 topics. Subscriber callbacks convert the messages
+/// (lion/io/ros_convert.h) into the reordering buffer; one worker thread drains it into
+/// lion::Estimator and publishes what the estimator emits:
+///   ~odometry  nav_msgs/Odometry at IMU rate (pose covariance from the estimator)
+///   /tf        odom_frame -> base_frame (tf2_msgs/TFMessage, as tf2_ros would send it)
+///   ~keyframes nav_msgs/Path of the smoothed keyframe poses
+///   ~cloud     each keyframe's scan, deskewed and downsampled, in odom_frame
+///   ~health    diagnostic_msgs/DiagnosticArray: estimator health, kappa, input rates,
+///              gaps, buffer and drop counters, active source
+#include <ros/ros.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "keyframe_cloud.h"
+#include "lion/estimator/estimator.h"
+#include "lion/io/ros_convert.h"
+#include "node_settings.h"
+#include "reorder_buffer.h"
+
+namespace lion::node {
+
+class LionNode {
+ public:
+  LionNode(ros::NodeHandle nh, ros::NodeHandle pnh, NodeSettings settings);
+  ~LionNode();
+  LionNode(const LionNode&) = delete;
+  LionNode& operator=(const LionNode&) = delete;
+
+ private:
+  using WallClock = std::chrono::steady_clock;
+
+  // Subscriber side (ROS spinner thread).
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
+  void onLidar(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  void onWheel(const nav_msgs::Odometry::ConstPtr& msg);
+  void push(SensorMessage msg);
+
+  // Estimator side (worker thread).
+  void run();
+  void process(const SensorMessage& msg);
+  void publishOdometry(const OdometryOutput& o);
+  void publishKeyframe(const KeyframeOutput& k);
+  void onHealth(const HealthOutput& h);
+  void publishHealth();
+  /// The odometry source on the output. Hook for the supervisor (hero): when it runs, it
+  /// should say which source (lion, wio, ...) it forwards; without it, always "lion".
+  std::string activeSource() const { return "lion"; }
+
+  NodeSettings settings_;
+  ros::NodeHandle nh_, pnh_;
+  ros::Subscriber imu_sub_, lidar_sub_, wheel_sub_;
+  ros::Publisher odom_pub_, tf_pub_, path_pub_, cloud_pub_, health_pub_;
+
+  CloudDecoder decoder_;                 ///< spinner thread only
+  std::size_t decode_errors_ = 0;        ///< guarded by mutex_
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  ReorderBuffer buffer_;                 ///< guarded by mutex_
+  WallClock::time_point last_input_;     ///< guarded by mutex_
+  bool any_input_ = false;               ///< guarded by mutex_
+  std::atomic<bool> stop_{false};
+
+  // Worker-thread state.
+  std::unique_ptr<Estimator> estimator_;
+  KeyframeCloud cloud_;
+  nav_msgs::Path path_;
+  HealthOutput health_;
+  bool have_health_ = false;
+  HealthState last_published_state_ = HealthState::kInitializing;
+  std::size_t error_events_ = 0, smoother_resets_ = 0;
+  std::size_t estimator_exceptions_ = 0;
+  double latest_stamp_ = 0.0;            ///< newest stamp fed to the estimator [s]
+  std::size_t odometry_published_ = 0;
+  WallClock::time_point last_health_;
+  ReorderStats last_period_stats_;       ///< counters at the previous ~health
+  WallClock::time_point last_period_time_;
+  std::size_t last_period_decode_errors_ = 0;
+  std::thread worker_;
+};
+
+}  // namespace lion::node
