@@ -39,7 +39,7 @@ lion_module(backend DEPS lion_core lion_config lion_imu Ceres::ceres)
 lion_module(estimator DEPS lion_core lion_config lion_imu lion_lidar lion_backend)
 lion_module(baselines DEPS lion_core lion_config lion_imu lion_lidar)
 lion_module(eval    DEPS lion_core lion_io lion_baselines)
-lion_module(hero    DEPS lion_core lion_config)
+lion_module(hero    DEPS lion_core lion_config lion_estimator lion_baselines)
 lion_module(sim     DEPS lion_core lion_config lion_io embree)
 
 # ---- the lion CLI ------------------------------------------------------------------

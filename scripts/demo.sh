@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job, end to end on the built-in simulated scenario: simulate arch-coal-mine,
-# run LION and Scan-to-Scan on the bag, and print the metrics against ground truth.
+# run LION, WIO, Scan-to-Scan and the HeRO supervisor on the bag, print the metrics
+# against ground truth, and write the HTML report.
 set -euo pipefail
 BUILD_DIR=${1:-build}
 LION="$BUILD_DIR/bin/lion"
@@ -13,14 +14,14 @@ args=(simulate --scenario "$SCENARIO" --out "$OUT/sim" --seed 1)
 [ "$DURATION" != "0" ] && args+=(--duration "$DURATION")
 "$LION" "${args[@]}"
 BAG=$(ls "$OUT"/sim/*.bag | head -n1)
-for method in lion scan-to-scan; do
+for method in lion wio scan-to-scan hero; do
   echo
   echo "== lion run --method $method =="
   "$LION" run "$BAG" --config "$OUT/sim/calibration.yaml" --method "$method" --out "$OUT/$method"
 done
 echo
 printf "%-14s %10s %8s %9s %12s %9s\n" method "t(m)" "t(%)" "R(rad)" "final(m)" "ATE(m)"
-for method in lion scan-to-scan; do
+for method in lion wio scan-to-scan hero; do
   "$LION" eval --gt "$OUT/sim/groundtruth.tum" --est "$OUT/$method/odometry.tum" --json > "$OUT/$method/eval.json"
   python3 - "$method" "$OUT/$method/eval.json" <<'PY'
 import json, sys
@@ -32,4 +33,6 @@ print(f"{m:<14s} {p['t_m']:10.3f} {p['t_percent']:8.2f} {p['R_rad']:9.4f} {p['fi
 PY
 done
 echo
-echo "outputs: $OUT/ (sim/: bag, groundtruth.tum, calibration.yaml, world.svg; <method>/: odometry.tum, keyframes.tum, observability.csv, extrinsics.csv, health.csv, eval.json)"
+"$LION" report "$OUT" --out "$OUT/report.html" >/dev/null
+echo "outputs: $OUT/ (sim/: bag, groundtruth.tum, calibration.yaml, world.svg; <method>/: odometry.tum, keyframes.tum, observability.csv, extrinsics.csv, health.csv, switches.csv (hero), eval.json)"
+echo "report:  $(cd "$OUT" && pwd)/report.html"

@@ -8,11 +8,21 @@
 
 namespace lion::cli {
 
-RunWriter::RunWriter(const std::string& dir) : dir_(dir) {
+namespace {
+std::string csvField(std::string s) {
+  for (char& c : s) {
+    if (c == ',' || c == '\n') c = ';';
+  }
+  return s;
+}
+}  // namespace
+
+RunWriter::RunWriter(const std::string& dir, bool estimator_files) : dir_(dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
   odometry_ = open("odometry.tum", "# t tx ty tz qx qy qz qw  (IMU body B in W, IMU rate)");
+  if (!estimator_files) return;
   keyframes_ = open("keyframes.tum", "# t tx ty tz qx qy qz qw  (smoothed keyframes, IMU body B in W)");
   observability_ = open("observability.csv",
                         "t,kappa,lambda_min,lambda_mid,lambda_max,"
@@ -61,15 +71,20 @@ void RunWriter::health(const HealthOutput& h) {
                 toString(h.state), h.imu_rate, h.lidar_rate, h.wheel_rate, h.imu_max_gap, h.lidar_max_gap,
                 h.imu_dropped, h.lidar_dropped, h.scans_processed, h.scans_without_lidar_factor, h.kappa, h.gicp_ms,
                 h.smoother_ms);
-  std::string reason = h.reason;
-  for (char& c : reason) {
-    if (c == ',' || c == '\n') c = ';';
-  }
-  health_ << buf << reason << '\n';
+  health_ << buf << csvField(h.reason) << '\n';
+}
+
+void RunWriter::enableSwitches() { switches_ = open("switches.csv", "t,from,to,reason"); }
+
+void RunWriter::switchEvent(double t, const std::string& from, const std::string& to, const std::string& reason) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9f,", t);
+  switches_ << buf << csvField(from.empty() ? "none" : from) << ',' << csvField(to) << ',' << csvField(reason) << '\n';
 }
 
 void RunWriter::close() {
-  for (std::ofstream* f : {&odometry_, &keyframes_, &observability_, &extrinsics_, &health_}) {
+  for (std::ofstream* f : {&odometry_, &keyframes_, &observability_, &extrinsics_, &health_, &switches_}) {
+    if (!f->is_open()) continue;
     f->flush();
     if (!*f) throw std::runtime_error("write error in output directory '" + dir_ + "'");
     f->close();

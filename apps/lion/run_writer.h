@@ -1,8 +1,10 @@
 #pragma once
-/// Files written by `lion run`: odometry.tum (IMU rate), keyframes.tum, observability.csv,
-/// extrinsics.csv, health.csv. Each line is written as the estimator emits it.
+/// Files written by `lion run`: odometry.tum (IMU rate), and for the methods with a LION
+/// estimator inside keyframes.tum, observability.csv, extrinsics.csv, health.csv; for the
+/// supervisor switches.csv. Each line is written as it is emitted.
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "lion/core/types.h"
 #include "lion/estimator/outputs.h"
@@ -12,7 +14,11 @@ namespace lion::cli {
 class RunWriter {
  public:
   /// Creates DIR (and parents) and opens the files; throws std::runtime_error.
-  explicit RunWriter(const std::string& dir);
+  /// estimator_files: false for methods without keyframes (wio): odometry.tum only.
+  explicit RunWriter(const std::string& dir, bool estimator_files = true);
+  /// Also write switches.csv (t,from,to,reason).
+  void enableSwitches();
+  void switchEvent(double t, const std::string& from, const std::string& to, const std::string& reason);
   void odometry(const OdometryOutput& o);
   void keyframe(const KeyframeOutput& k);
   void observability(const ObservabilityOutput& o);
@@ -24,7 +30,7 @@ class RunWriter {
  private:
   std::ofstream open(const std::string& name, const std::string& header);
   std::string dir_;
-  std::ofstream odometry_, keyframes_, observability_, extrinsics_, health_;
+  std::ofstream odometry_, keyframes_, observability_, extrinsics_, health_, switches_;
   std::size_t odometry_lines_ = 0;
 };
 

@@ -118,7 +118,8 @@ KeyframeEstimate FixedLagSmoother::latest() const {
 Pose FixedLagSmoother::extrinsic() const { return paramsToPose(T_B_L_); }
 
 SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& preint,
-                                             const std::optional<LidarMeasurement>& lidar) {
+                                             const std::optional<LidarMeasurement>& lidar,
+                                             const std::optional<WheelVelocityMeasurement>& wheel) {
   const auto t_start = std::chrono::steady_clock::now();
   SmootherResult res;
   auto reject = [&](const std::string& why) {
@@ -172,6 +173,14 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
       if (config_.lidar_robust_kernel == "cauchy") loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
       addFactor(FactorKind::kLidar, makeLidarFactor(lidar->T_Lprev_Lcurr, info), {prev_kf.pose, cur.pose, T_B_L_},
                 std::move(loss));
+    }
+  }
+
+  if (wheel) {
+    if (!wheel->v_B.allFinite() || !wheel->information.allFinite()) {
+      spdlog::warn("FixedLagSmoother: wheel measurement at t={:.6f} is not finite; ignored", t);
+    } else {
+      addFactor(FactorKind::kWheel, makeWheelFactor(*wheel), {cur.pose, cur.speed_bias});
     }
   }
 

@@ -31,6 +31,25 @@ LionConfig loadConfigFile(const std::string& path) {
   }
 }
 
+void overlayConfigFile(LionConfig& config, const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError("<file>", "cannot open config file '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("<root>", std::string("invalid YAML: ") + e.what() + " (in " + path + ")");
+  }
+  LionConfig out = config;
+  try {
+    cfg::readSection(node, out);
+    validateConfig(out);
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.key(), std::string(e.what()).substr(std::string(e.what()).find(": ") + 2) + " (in " + path + ")");
+  }
+  config = out;
+}
+
 std::string dumpConfig(const LionConfig& config) { return cfg::dumpSection(config); }
 
 }  // namespace lion

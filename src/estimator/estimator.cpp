@@ -105,7 +105,11 @@ void Estimator::addLidar(const LidarScan& scan) {
 
 void Estimator::addWheel(const WheelSample& w) {
   Impl& d = *impl_;
-  d.wheel_guard.check(w.t, isFinite(w));
+  const InputVerdict v = d.wheel_guard.check(w.t, isFinite(w));
+  if (v == InputVerdict::kAccept && d.config.odometry.wheel_factor) {
+    d.wheel.push_back(w);
+    while (d.wheel.size() > 2 && d.wheel.front().t < w.t - 2.0) d.wheel.pop_front();
+  }
 }
 
 void Estimator::finish() {

@@ -34,6 +34,7 @@ struct Estimator::Impl {
   };
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
+  std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (odometry.wheel_factor)
 
   // ---- initialization
   bool initialized = false;
@@ -73,6 +74,8 @@ struct Estimator::Impl {
   void processReadyScans(bool flush);
   void processScan(const LidarScan& scan, bool after_gap);
   void processScanToScan(const LidarScan& scan, double t_end);
+  /// The wheel velocity at t for the wheel factor (nullopt: disabled or no samples near t).
+  std::optional<WheelVelocityMeasurement> wheelVelocityAt(double t) const;
   // estimator_output.cpp
   void emitImuOutput(const ImuSample& s);
   /// Propagates the output from `base` (at base.t) through the IMU already buffered.

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "estimator_impl.h"
+#include "lion/lidar/degeneracy.h"
 #include "lion/imu/interval_integration.h"
 #include "lion/lidar/deskew.h"
 #include "lion/lidar/imu_guess.h"
@@ -148,7 +149,11 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   const NavState predicted = pre.predict(last_kf.state, last_kf.bias, g_W);
 
   // Front-end: deskew with the IMU motion, GICP from the IMU guess.
-  PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
+  const Vec3 grid_shift = config.preprocess.world_anchored_grid
+                              ? Vec3(-(predicted.T_W_B * T_B_L).inverse().translation())
+                              : Vec3::Zero();
+  PreprocessResult pp =
+      preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L), grid_shift);
   const Pose guess = (last_kf.state.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
   std::optional<LidarMeasurement> lidar;
   std::string reject_reason;
@@ -169,6 +174,14 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
       LidarMeasurement m;
       m.T_Lprev_Lcurr = r.T_target_source;
       m.information = 0.5 * (r.H + r.H.transpose()) / config.smoother.lidar_covariance_scale;
+      if (config.odometry.degeneracy_aware) {
+        const DegeneracyResult dr =
+            removeDegenerateInformation(m.information, config.odometry.degeneracy_ratio, config.odometry.degenerate_weight);
+        if (!dr.degenerate_directions.empty()) {
+          m.information = dr.information;
+          ++summary.scans_degenerate;
+        }
+      }
       lidar = m;
     }
     // Observability of the aligned scan (its own frame), both variants.
@@ -188,7 +201,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
 
   // Back-end.
   const auto t_back = Clock::now();
-  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar);
+  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, wheelVelocityAt(t_end));
   const double backend_ms = msSince(t_back);
   frontend_ms_sum += frontend_ms;
   backend_ms_sum += backend_ms;
@@ -283,7 +296,11 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
       guess = (start.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
     }
   }
-  PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motion);
+  // The chain's predicted lidar pose at the scan end anchors the voxel grid (first scan: T_W_L_chain itself).
+  const Vec3 grid_shift = config.preprocess.world_anchored_grid
+                              ? Vec3(-((first ? T_W_L_chain : T_W_L_chain * guess).inverse().translation()))
+                              : Vec3::Zero();
+  PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motion, grid_shift);
 
   bool used = false;
   ObservabilityOutput obs;
@@ -328,6 +345,24 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
   if (callbacks.on_observability && !first) callbacks.on_observability(obs);
   if (callbacks.on_keyframe) callbacks.on_keyframe({t_end, out.T_W_B, out.v_W, init_bias, T_B_L, used});
   updateHealth(t_end, used || first ? "" : "GICP rejected: constant-velocity/IMU guess used", out.health);
+}
+
+std::optional<WheelVelocityMeasurement> Estimator::Impl::wheelVelocityAt(double t) const {
+  if (!config.odometry.wheel_factor) return std::nullopt;
+  const double half = config.odometry.wheel_window;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const WheelSample& w : wheel) {
+    if (std::abs(w.t - t) <= half) {
+      sum += w.v_forward;
+      ++n;
+    }
+  }
+  if (n == 0) return std::nullopt;
+  const OdometryConfig& o = config.odometry;
+  return makeWheelVelocity(config.wio.wheel_speed_scale * sum / static_cast<double>(n),
+                           config.wio.T_B_wheel.toPose().linear(), o.wheel_speed_sigma, o.wheel_lateral_sigma,
+                           o.wheel_vertical_sigma);
 }
 
 }  // namespace lion

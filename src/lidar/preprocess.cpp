@@ -8,7 +8,7 @@
 namespace lion {
 
 PreprocessResult preprocessScan(const LidarScan& scan, const PreprocessConfig& config, const RangeLimits& range,
-                                const LidarMotion& T_Lend_L) {
+                                const LidarMotion& T_Lend_L, const Vec3& grid_shift) {
   PreprocessResult out;
   PreprocessStats& st = out.stats;
   st.input_points = scan.points.size();
@@ -42,7 +42,7 @@ PreprocessResult preprocessScan(const LidarScan& scan, const PreprocessConfig& c
     deskewPoints(points, times, T_Lend_L, config.deskew_time_step);
     st.deskewed = true;
   }
-  VoxelGridResult grid = voxelGridDownsample(points, config.voxel_size);
+  VoxelGridResult grid = voxelGridDownsample(points, config.voxel_size, grid_shift);
   st.out_of_grid = grid.dropped_out_of_grid;
   st.output_points = grid.points.size();
   out.cloud = std::make_shared<const PreprocessedCloud>(std::move(grid.points), config.covariance_neighbors,

@@ -48,7 +48,7 @@ Eigen::Vector3i voxelIndex(const Vec3& p, double leaf_size) {
                          static_cast<int>(std::floor(p.z() / leaf_size)));
 }
 
-VoxelGridResult voxelGridDownsample(const std::vector<Vec3>& points, double leaf_size) {
+VoxelGridResult voxelGridDownsample(const std::vector<Vec3>& points, double leaf_size, const Vec3& grid_shift) {
   if (!(leaf_size > 0.0) || !std::isfinite(leaf_size)) {
     throw std::invalid_argument("voxel grid: leaf size must be positive and finite");
   }
@@ -64,7 +64,7 @@ VoxelGridResult voxelGridDownsample(const std::vector<Vec3>& points, double leaf
   Eigen::Matrix<std::int64_t, 3, 1> lo = Eigen::Matrix<std::int64_t, 3, 1>::Constant(std::numeric_limits<std::int64_t>::max());
   Eigen::Matrix<std::int64_t, 3, 1> hi = Eigen::Matrix<std::int64_t, 3, 1>::Constant(std::numeric_limits<std::int64_t>::min());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3 s = points[i] * inv;
+    const Vec3 s = (points[i] + grid_shift) * inv;
     const double fx = std::floor(s.x()), fy = std::floor(s.y()), fz = std::floor(s.z());
     if (!inGrid(fx) || !inGrid(fy) || !inGrid(fz)) {  // also rejects NaN
       ++out.dropped_out_of_grid;

@@ -7,6 +7,7 @@
 #include "lion/backend/imu_factor.h"
 #include "lion/backend/lidar_factor.h"
 #include "lion/backend/linear_prior.h"
+#include "lion/backend/wheel_factor.h"
 #include "synthetic.h"
 
 namespace lion {
@@ -159,6 +160,45 @@ TEST(SqrtInformation, SquaresBackAndClampsNegative) {
   B(2, 2) = -1e-12;
   const Eigen::MatrixXd SB = sqrtInformation(B);
   EXPECT_TRUE(SB.allFinite());
+}
+
+}  // namespace
+}  // namespace lion
+
+namespace lion {
+namespace {
+
+TEST(WheelFactor, JacobiansMatchNumerical) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    double p[7], sb[9];
+    randomPose(rng, p);
+    for (double& c : sb) c = 2.0 * u(rng);
+    const Mat3 R_B_O = expSO3(Vec3(0.1 * u(rng), 0.1 * u(rng), 0.3 * u(rng)));
+    const auto factor = makeWheelFactor(makeWheelVelocity(1.2 * u(rng), R_B_O, 0.05, 0.1, 0.2));
+    const FactorRef f{factor.get(), {p, sb}, {kPose, kSb}};
+    EXPECT_LT(test::maxJacobianError(f), 1e-6) << "trial " << trial;
+  }
+}
+
+TEST(WheelFactor, ResidualIsTheWhitenedBodyVelocityError) {
+  // Robot yawed 90 deg, moving along W's y at 1 m/s: body velocity (1, 0, 0).
+  const Pose T = makePose(Mat3(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ())), Vec3(3, 4, 0));
+  double p[7], sb[9] = {0.0, 1.0, 0.0, 0, 0, 0, 0, 0, 0};
+  poseToParams(T, p);
+  const double* params[] = {p, sb};
+  Vec3 r;
+  makeWheelFactor(makeWheelVelocity(1.0, Mat3::Identity(), 0.05, 0.1, 0.2))->Evaluate(params, r.data(), nullptr);
+  EXPECT_LT(r.norm(), 1e-12);
+  // Wheels say 0.9 m/s: forward error 0.1 m/s over sigma 0.05 = 2.
+  makeWheelFactor(makeWheelVelocity(0.9, Mat3::Identity(), 0.05, 0.1, 0.2))->Evaluate(params, r.data(), nullptr);
+  EXPECT_NEAR(std::abs(r[0]), 2.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-12);
+  // A lateral velocity of 0.1 m/s (sigma 0.1) gives a residual of 1 on the lateral axis.
+  sb[0] = -0.1;
+  makeWheelFactor(makeWheelVelocity(1.0, Mat3::Identity(), 0.05, 0.1, 0.2))->Evaluate(params, r.data(), nullptr);
+  EXPECT_NEAR(std::abs(r[1]), 1.0, 1e-9);
 }
 
 }  // namespace

@@ -168,3 +168,50 @@ TEST(LionSim, DropsOutOfOrderAndDuplicateImu) {
 
 }  // namespace
 }  // namespace lion::test
+
+namespace lion::test {
+namespace {
+
+// The paper's auto-calibration experiment: lidar 0.1 m along the IMU's y axis, LION
+// started from an identity extrinsic (prior sigmas 0.2 m / 5 deg, the defaults).
+TEST(LionSim, CalibratesTheExtrinsicOnline) {
+  const sim::Scenario cal = loadTestScenario("calibration");
+  const SimRun run = runOnSimulation(cal, 27.0, EstimatorMethod::kLion, [](LionConfig& c) {
+    c.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
+    c.extrinsics.estimate_online = true;
+  });
+  ASSERT_FALSE(run.keyframe_outputs.empty());
+  const Vec3 truth(0.0, 0.1, 0.0);
+  const Vec3 est = run.keyframe_outputs.back().T_B_L.translation();
+  std::printf("extrinsic after %.1f s: (%.4f, %.4f, %.4f), error %.4f m (y %.4f m)\n",
+              run.keyframe_outputs.back().t - run.keyframe_outputs.front().t, est.x(), est.y(), est.z(),
+              (est - truth).norm(), std::abs(est.y() - truth.y()));
+  // Measured 2026-12-13: y within 5 mm after ~21 s of motion; z (lever arm along gravity,
+  // excited only by the floor's gentle roll and pitch) stays about 2 cm off.
+  EXPECT_LT(std::abs(est.y() - truth.y()), 0.01);
+  EXPECT_LT(std::abs(est.x() - truth.x()), 0.01);
+  EXPECT_LT((est - truth).norm(), 0.04);
+}
+
+// Beyond the paper: the wheel factor with the degeneracy-aware lidar factor (defaults)
+// against plain LION in the shaft.
+TEST(LionSim, WheelAndDegeneracyAwareFusionBeatPlainLionInTheShaft) {
+  const sim::Scenario& m = mine();
+  const SimRun fused = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
+  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
+    c.odometry.wheel_factor = false;
+    c.odometry.degeneracy_aware = false;
+  });
+  const EvalResult ef = evaluateRun(fused.gt, fused.odometry);
+  const EvalResult ep = evaluateRun(plain.gt, plain.odometry);
+  std::printf("40 s shaft: fused t(%%) %.2f final %.3f m (%zu degenerate scans) | plain t(%%) %.2f final %.3f m\n",
+              ef.paper.t_percent, ef.paper.final_position_error, fused.summary.scans_degenerate, ep.paper.t_percent,
+              ep.paper.final_position_error);
+  EXPECT_GT(fused.summary.scans_degenerate, 0u);
+  EXPECT_EQ(plain.summary.scans_degenerate, 0u);
+  EXPECT_LT(ef.paper.final_position_error, ep.paper.final_position_error);
+  EXPECT_LT(ef.paper.t_percent, 3.0);
+}
+
+}  // namespace
+}  // namespace lion::test

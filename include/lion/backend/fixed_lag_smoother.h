@@ -1,7 +1,8 @@
 #pragma once
 /// LION's back-end: a fixed-lag smoother on Ceres over keyframe states {T_W_B, v_W, b_a,
 /// b_g} and one lidar-IMU extrinsic T_B_L for the window. Factors: IMU pre-integration
-/// between consecutive keyframes, relative lidar pose through T_B_L, the initial-state
+/// between consecutive keyframes, relative lidar pose through T_B_L, optionally the wheel
+/// velocity of a keyframe (wheel_factor.h), the initial-state
 /// prior, the extrinsic prior, and the marginalization prior that keeps the information of
 /// keyframes older than the window (SmootherConfig::window).
 ///
@@ -22,6 +23,7 @@
 #include "lion/backend/linear_prior.h"
 #include "lion/backend/pose_manifold.h"
 #include "lion/backend/smoother_types.h"
+#include "lion/backend/wheel_factor.h"
 #include "lion/config/estimator_config.h"
 #include "lion/config/sensor_config.h"
 #include "lion/imu/preintegration.h"
@@ -46,8 +48,10 @@ class FixedLagSmoother {
   /// T_Lprev_Lcurr with its information. Solves, then marginalizes states older than the
   /// window. Bad input (not initialized, time not increasing, non-finite values) is
   /// rejected with ok = false and a message; the window is unchanged then.
+  /// wheel: optionally, the body velocity the wheels measured at t (a WheelFactor).
   SmootherResult addKeyframe(double t, const Preintegration& preint,
-                             const std::optional<LidarMeasurement>& lidar = std::nullopt);
+                             const std::optional<LidarMeasurement>& lidar = std::nullopt,
+                             const std::optional<WheelVelocityMeasurement>& wheel = std::nullopt);
 
   /// The window's states, oldest first.
   std::vector<KeyframeEstimate> keyframes() const;
@@ -61,7 +65,7 @@ class FixedLagSmoother {
     double pose[7];        ///< T_W_B: [qx qy qz qw tx ty tz]
     double speed_bias[9];  ///< [v_W, b_a, b_g]
   };
-  enum class FactorKind { kImu, kLidar, kStatePrior, kExtrinsicPrior, kMarginalization };
+  enum class FactorKind { kImu, kLidar, kWheel, kStatePrior, kExtrinsicPrior, kMarginalization };
   struct Factor {
     FactorKind kind;
     std::unique_ptr<ceres::CostFunction> cost;

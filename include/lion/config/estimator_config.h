@@ -15,10 +15,15 @@ struct PreprocessConfig : cfg::Section {
   int covariance_neighbors = 10;        ///< k nearest neighbours for per-point covariances
   /// GICP regularization: covariance eigenvalues become (1, 1, eps) (plane-like) [-].
   double covariance_epsilon = 1.0e-3;
+  /// Anchor the voxel grid in the world (shifted by the predicted lidar position) instead
+  /// of the sensor: a sensor-fixed grid samples plain walls at the same sensor-frame
+  /// places every scan, which biases scan matching towards zero motion (lidar slip).
+  bool world_anchored_grid = true;
 
   template <class V>
   void visit(V& v) {
     v("voxel_size", voxel_size, cfg::range(0.01, 10.0));
+    v("world_anchored_grid", world_anchored_grid);
     v("deskew", deskew);
     v("deskew_time_step", deskew_time_step, cfg::range(0.0, 0.01));
     v("covariance_neighbors", covariance_neighbors, cfg::range(5, 100));
@@ -63,7 +68,11 @@ struct SmootherConfig : cfg::Section {
   double window = 3.0;                  ///< fixed-lag window [s]
   int max_iterations = 10;              ///< Ceres iterations per scan
   int num_threads = 1;
-  double lidar_covariance_scale = 1.0;  ///< multiplies the GICP-Hessian covariance
+  /// Multiplies the GICP-Hessian covariance. The Hessian treats every point's error as
+  /// independent, which over-states the information about tenfold (measured: with 1 the
+  /// online extrinsic drifts 1 m off in tunnel-a1, LION drifts 10.6 % in its first 60 s;
+  /// with 10: 2.4 %, extrinsic within 7 cm).
+  double lidar_covariance_scale = 10.0;
   /// true: states leaving the window are marginalized into a prior (Schur complement);
   /// false: they are dropped and the oldest remaining pose is held fixed (a baseline).
   bool marginalize = true;

@@ -4,6 +4,7 @@
 
 #include "lion/config/estimator_config.h"
 #include "lion/config/field.h"
+#include "lion/config/hero_config.h"
 #include "lion/config/odometry_config.h"
 #include "lion/config/sensor_config.h"
 #include "lion/config/wio_config.h"
@@ -22,6 +23,7 @@ struct LionConfig : cfg::Section {
   InitConfig init;
   OdometryConfig odometry;
   WioConfig wio;
+  HeroConfig hero;
 
   template <class V>
   void visit(V& v) {
@@ -36,6 +38,7 @@ struct LionConfig : cfg::Section {
     v("init", init);
     v("odometry", odometry);
     v("wio", wio);
+    v("hero", hero);
   }
 };
 
@@ -43,6 +46,9 @@ struct LionConfig : cfg::Section {
 LionConfig loadConfigFile(const std::string& path);
 /// Parses YAML text over the defaults; throws ConfigError.
 LionConfig loadConfigString(const std::string& yaml);
+/// Reads a YAML file over an existing configuration (keys it does not name keep their
+/// values), then validates; throws ConfigError (naming file and key).
+void overlayConfigFile(LionConfig& config, const std::string& path);
 /// The effective configuration as YAML.
 std::string dumpConfig(const LionConfig& config);
 

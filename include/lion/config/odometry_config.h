@@ -20,6 +20,22 @@ struct OdometryConfig : cfg::Section {
   /// Speeds above this are treated as divergence: the smoother is re-initialized [m/s].
   double max_speed = 20.0;
 
+  /// Beyond the paper (issue 6 §5). Degeneracy-aware lidar factor: translation directions
+  /// of the GICP information with lambda_max / lambda > degeneracy_ratio (rotation
+  /// eliminated) keep only degenerate_weight of their information (0: removed), so the
+  /// lidar factor constrains only what the scene observes (lion/lidar/degeneracy.h).
+  bool degeneracy_aware = true;
+  double degeneracy_ratio = 10.0;
+  double degenerate_weight = 0.0;
+  /// Wheel factor: each keyframe gets the body velocity measured by the wheels (forward
+  /// speed averaged over wheel_window around the keyframe time; zero lateral and vertical
+  /// speed), wheel frame wio.T_B_wheel (lion/backend/wheel_factor.h).
+  bool wheel_factor = true;
+  double wheel_speed_sigma = 0.05;     ///< [m/s]
+  double wheel_lateral_sigma = 0.05;   ///< [m/s]
+  double wheel_vertical_sigma = 0.05;  ///< [m/s]
+  double wheel_window = 0.05;          ///< half-width of the averaging window [s]
+
   template <class V>
   void visit(V& v) {
     v("min_inlier_ratio", min_inlier_ratio, cfg::range(0.0, 1.0));
@@ -28,6 +44,14 @@ struct OdometryConfig : cfg::Section {
     v("max_guess_deviation_rotation", max_guess_deviation_rotation, cfg::positive());
     v("max_consecutive_lidar_failures", max_consecutive_lidar_failures, cfg::range(1, 100000));
     v("max_speed", max_speed, cfg::positive());
+    v("degeneracy_aware", degeneracy_aware);
+    v("degeneracy_ratio", degeneracy_ratio, cfg::atLeast(1.0));
+    v("degenerate_weight", degenerate_weight, cfg::range(0.0, 1.0));
+    v("wheel_factor", wheel_factor);
+    v("wheel_speed_sigma", wheel_speed_sigma, cfg::positive());
+    v("wheel_lateral_sigma", wheel_lateral_sigma, cfg::positive());
+    v("wheel_vertical_sigma", wheel_vertical_sigma, cfg::positive());
+    v("wheel_window", wheel_window, cfg::positive());
   }
 };
 

@@ -25,6 +25,7 @@ struct EstimatorSummary {
   std::size_t scans = 0;
   std::size_t keyframes = 0;
   std::size_t scans_without_lidar_factor = 0;
+  std::size_t scans_degenerate = 0;  ///< lidar factors with degenerate directions removed (odometry.degeneracy_aware)
   std::size_t odometry_outputs = 0;
   double mean_frontend_ms = 0.0;
   double mean_backend_ms = 0.0;

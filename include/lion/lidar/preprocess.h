@@ -34,7 +34,11 @@ struct PreprocessResult {
 
 /// Runs the whole chain. T_Lend_L may be empty (no IMU: points stay as measured).
 /// An empty or all-invalid scan gives an empty cloud (never throws for bad points).
+/// grid_shift: see voxelGridDownsample. With -T_L_W.translation() of the predicted pose
+/// at the scan end (the lidar position in W, in L's axes) the voxel grid is anchored in
+/// the world (up to the rotation), so consecutive scans sample a wall at the same places
+/// instead of at sensor-fixed places (which would pull scan matching towards no motion).
 PreprocessResult preprocessScan(const LidarScan& scan, const PreprocessConfig& config, const RangeLimits& range,
-                                const LidarMotion& T_Lend_L = {});
+                                const LidarMotion& T_Lend_L = {}, const Vec3& grid_shift = Vec3::Zero());
 
 }  // namespace lion

@@ -1,0 +1,291 @@
+#include "bench_table1.h"
+
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "lion/eval/evaluate.h"
+#include "lion/io/tum.h"
+#include "lion/sim/scenario.h"
+#include "sim_method_run.h"
+
+namespace lion::cli {
+
+namespace {
+
+struct PaperCell {
+  double t_m, t_percent, R_rad;
+};
+
+struct RunSpec {
+  const char* scenario;
+  const char* track;
+  int run;
+  double paper_distance, paper_duration;
+  std::map<std::string, PaperCell> paper;  // the paper's Table 1
+};
+
+const std::vector<RunSpec>& runSpecs() {
+  static const std::vector<RunSpec> specs = {
+      {"tunnel-a1", "A", 1, 685, 1520,
+       {{"wio", {130.50, 19.05, 1.60}}, {"scan-to-scan", {105.47, 15.40, 0.90}}, {"lion", {56.92, 8.31, 0.36}}}},
+      {"tunnel-a2", "A", 2, 456, 1190,
+       {{"wio", {114.00, 25.00, 1.28}}, {"scan-to-scan", {18.72, 4.11, 0.18}}, {"lion", {7.00, 1.53, 0.10}}}},
+      {"tunnel-b1", "B", 1, 467, 1452,
+       {{"wio", {78.21, 16.75, 0.99}}, {"scan-to-scan", {56.6, 12.14, 0.79}}, {"lion", {17.59, 3.77, 0.27}}}},
+      {"tunnel-b2", "B", 2, 71, 246,
+       {{"wio", {6.91, 9.79, 0.12}}, {"scan-to-scan", {4.55, 6.45, 0.27}}, {"lion", {3.78, 5.36, 0.05}}}},
+  };
+  return specs;
+}
+
+const char* displayName(const std::string& method) {
+  if (method == "wio") return "Wheel-Inertial";
+  if (method == "scan-to-scan") return "Scan-To-Scan";
+  if (method == "lion") return "LION";
+  if (method == "hero") return "HeRO";
+  return method.c_str();
+}
+
+struct Cell {
+  bool ok = false;
+  std::string error;
+  EvalResult eval;
+  MethodRunStats stats;
+  long child_peak_rss_kb = 0;
+};
+
+/// Runs one (run, method) in this (child) process; returns the exit status.
+int childMain(const RunSpec& spec, const std::string& method, const Table1Options& o, const std::string& dir,
+              bool write_gt) {
+  std::filesystem::create_directories(dir);
+  const std::string log = dir + "/log.txt";
+  if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) return 3;
+  try {
+    tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    const sim::Scenario scenario = sim::loadScenarioFile(sim::findScenario(spec.scenario));
+    MethodRunOptions mo;
+    mo.method = method;
+    mo.seed = o.seed;
+    mo.duration = o.quick ? o.quick_duration : 0.0;
+    mo.out_dir = dir;
+    mo.write_ground_truth = write_gt;
+    mo.config_overlay = o.config_overlay;
+    const MethodRunStats s = runMethodOnSimulation(scenario, mo);
+    std::printf("%s on %s: %.1f s of data in %.1f s wall, %zu outputs, median %.2f ms/scan\n", method.c_str(),
+                spec.scenario, s.data_seconds, s.wall_seconds, s.outputs, s.scan_ms_median);
+    std::fflush(stdout);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fflush(stderr);
+    return 2;
+  }
+}
+
+std::string fmt(const char* f, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, a);
+  return buf;
+}
+
+}  // namespace
+
+bool runTable1(const Table1Options& o) {
+  namespace fs = std::filesystem;
+  fs::create_directories(o.out_dir);
+  const auto& specs = runSpecs();
+  struct Job {
+    std::size_t run;
+    std::string method;
+    std::string dir;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t r = 0; r < specs.size(); ++r)
+    for (const auto& m : o.methods) jobs.push_back({r, m, (fs::path(o.out_dir) / specs[r].scenario / m).string()});
+
+  std::map<std::pair<std::size_t, std::string>, Cell> cells;
+  std::map<pid_t, std::size_t> running;
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::size_t next = 0;
+  std::printf("lion bench table1: %zu runs x %zu methods%s, %d at a time, outputs in %s\n", specs.size(),
+              o.methods.size(), o.quick ? " (quick: shortened runs)" : "", o.jobs, o.out_dir.c_str());
+  std::fflush(stdout);
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < std::max(1, o.jobs)) {
+      const Job& j = jobs[next];
+      std::fflush(nullptr);
+      const pid_t pid = fork();
+      if (pid < 0) throw std::runtime_error("fork failed");
+      if (pid == 0) _exit(childMain(specs[j.run], j.method, o, j.dir, j.method == o.methods.front()));
+      running[pid] = next++;
+    }
+    int status = 0;
+    rusage ru{};
+    const pid_t pid = wait4(-1, &status, 0, &ru);
+    if (pid < 0) break;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Job& j = jobs[it->second];
+    running.erase(it);
+    Cell& c = cells[{j.run, j.method}];
+    c.child_peak_rss_kb = ru.ru_maxrss;  // kB on Linux
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      c.ok = true;
+      std::printf("  [%6.0f s] %-10s %-13s done\n", elapsed, specs[j.run].scenario, j.method.c_str());
+    } else {
+      c.error = "failed (see " + j.dir + "/log.txt)";
+      std::printf("  [%6.0f s] %-10s %-13s FAILED: see %s/log.txt\n", elapsed, specs[j.run].scenario,
+                  j.method.c_str(), j.dir.c_str());
+    }
+    std::fflush(stdout);
+  }
+  const double total_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  // Evaluate.
+  bool all_ok = true;
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    std::optional<Trajectory> gt;
+    const std::string gt_path = (fs::path(o.out_dir) / specs[r].scenario / "groundtruth.tum").string();
+    for (const auto& m : o.methods) {
+      Cell& c = cells[{r, m}];
+      if (!c.ok) {
+        all_ok = false;
+        continue;
+      }
+      try {
+        if (!gt) gt = readTum(gt_path);
+        const std::string dir = (fs::path(o.out_dir) / specs[r].scenario / m).string();
+        c.stats = readStats(dir + "/stats.yaml");
+        c.eval = evaluate(*gt, readTum(dir + "/odometry.tum"), EvalConfig{});
+      } catch (const std::exception& e) {
+        c.ok = false;
+        c.error = e.what();
+        all_ok = false;
+        spdlog::error("table1: {} {}: {}", specs[r].scenario, m, e.what());
+      }
+    }
+  }
+
+  // The table in the paper's layout, ours beside the paper's.
+  std::ostringstream md, csv;
+  md << "# Table 1 on the simulated Tunnel runs" << (o.quick ? " (quick: shortened runs)" : "") << "\n\n";
+  md << "Each cell: ours / [paper]. t(m): position RMSE, t(%): drift, R(rad): attitude RMSE (DESIGN.md).\n\n";
+  md << "| Algorithm |";
+  for (const auto& s : specs) {
+    const Cell& any = cells[{static_cast<std::size_t>(&s - specs.data()), o.methods.front()}];
+    const double dist = any.ok ? any.eval.paper.path_length : 0.0;
+    const double dur = any.ok ? any.eval.paper.duration : 0.0;
+    md << " Track " << s.track << " Run " << s.run << " (" << fmt("%.0f", dist) << " m, " << fmt("%.0f", dur)
+       << " s; paper " << s.paper_distance << " m, " << s.paper_duration << " s) t(m) | t(%) | R(rad) |";
+  }
+  md << "\n|---|";
+  for (std::size_t k = 0; k < specs.size(); ++k) md << "---|---|---|";
+  md << "\n";
+  csv << "run,track,run_number,method,distance_m,duration_s,t_m,t_percent,R_rad,final_error_m,ate_rmse_m,"
+         "scan_ms_median,scan_ms_p90,output_us_median,peak_rss_mb,wall_s,paper_t_m,paper_t_percent,paper_R_rad\n";
+  std::printf("\nTable 1 on the simulated Tunnel runs%s: ours  [paper]\n", o.quick ? " (QUICK: shortened runs)" : "");
+  std::printf("%-15s", "");
+  for (const auto& s : specs) std::printf("| Track %s Run %d %-20s", s.track, s.run, "");
+  std::printf("\n%-15s", "");
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    const Cell& any = cells[{r, o.methods.front()}];
+    char head[64];
+    std::snprintf(head, sizeof(head), "(%.0f m, %.0f s)", any.ok ? any.eval.paper.path_length : 0.0,
+                  any.ok ? any.eval.paper.duration : 0.0);
+    std::printf("| %-33s", head);
+  }
+  std::printf("\n%-15s", "Algorithm");
+  for (std::size_t r = 0; r < specs.size(); ++r) std::printf("| %-10s %-10s %-11s", "t(m)", "t(%)", "R(rad)");
+  std::printf("\n");
+  for (const auto& m : o.methods) {
+    std::printf("%-15s", displayName(m));
+    md << "| " << displayName(m) << " |";
+    for (std::size_t r = 0; r < specs.size(); ++r) {
+      const Cell& c = cells[{r, m}];
+      const auto pit = specs[r].paper.find(m);
+      const bool has_paper = pit != specs[r].paper.end();
+      const PaperCell p = has_paper ? pit->second : PaperCell{0, 0, 0};
+      if (!c.ok) {
+        std::printf("| %-33s", "failed");
+        md << " failed | | |";
+        continue;
+      }
+      const auto& e = c.eval.paper;
+      std::printf("| %-10s %-10s %-11s", (fmt("%.2f", e.t_m) + (has_paper ? fmt("[%.0f]", p.t_m) : "")).c_str(),
+                  (fmt("%.2f", e.t_percent) + (has_paper ? fmt("[%.1f]", p.t_percent) : "")).c_str(),
+                  (fmt("%.3f", e.R_rad) + (has_paper ? fmt("[%.2f]", p.R_rad) : "")).c_str());
+      md << " " << fmt("%.2f", e.t_m) << (has_paper ? fmt(" [%.2f]", p.t_m) : "") << " | " << fmt("%.2f", e.t_percent)
+         << (has_paper ? fmt(" [%.2f]", p.t_percent) : "") << " | " << fmt("%.3f", e.R_rad)
+         << (has_paper ? fmt(" [%.2f]", p.R_rad) : "") << " |";
+      char line[512];
+      std::snprintf(line, sizeof(line),
+                    "%s,%s,%d,%s,%.2f,%.1f,%.4f,%.4f,%.5f,%.4f,%.4f,%.3f,%.3f,%.3f,%.1f,%.1f,%.2f,%.2f,%.2f\n",
+                    specs[r].scenario, specs[r].track, specs[r].run, m.c_str(), e.path_length, e.duration, e.t_m,
+                    e.t_percent, e.R_rad, e.final_position_error, c.eval.ate.translation.rmse, c.stats.scan_ms_median,
+                    c.stats.scan_ms_p90, c.stats.output_us_median, c.child_peak_rss_kb / 1024.0, c.stats.wall_seconds,
+                    p.t_m, p.t_percent, p.R_rad);
+      csv << line;
+    }
+    std::printf("\n");
+    md << "\n";
+  }
+
+  // Cost per method and the paper's ordering.
+  md << "\n## Cost per run (one thread per run)\n\n| run | method | median ms/scan | p90 ms/scan | median us/output | "
+        "peak memory (MB) | wall (s) |\n|---|---|---|---|---|---|---|\n";
+  std::printf("\ncost (one thread each):\n");
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    for (const auto& m : o.methods) {
+      const Cell& c = cells[{r, m}];
+      if (!c.ok) continue;
+      std::printf("  %-10s %-13s median %6.2f ms/scan (p90 %6.2f), %6.2f us/output, peak %7.1f MB, wall %7.1f s\n",
+                  specs[r].scenario, m.c_str(), c.stats.scan_ms_median, c.stats.scan_ms_p90, c.stats.output_us_median,
+                  c.child_peak_rss_kb / 1024.0, c.stats.wall_seconds);
+      md << "| " << specs[r].scenario << " | " << m << " | " << fmt("%.2f", c.stats.scan_ms_median) << " | "
+         << fmt("%.2f", c.stats.scan_ms_p90) << " | " << fmt("%.2f", c.stats.output_us_median) << " | "
+         << fmt("%.1f", c.child_peak_rss_kb / 1024.0) << " | " << fmt("%.1f", c.stats.wall_seconds) << " |\n";
+    }
+  }
+  bool ordering = true;
+  md << "\n## The paper's ordering: LION < Scan-To-Scan < Wheel-Inertial in t(%)\n\n";
+  std::printf("\nordering LION < Scan-To-Scan < Wheel-Inertial in t(%%):\n");
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    const Cell& l = cells[{r, "lion"}];
+    const Cell& s = cells[{r, "scan-to-scan"}];
+    const Cell& w = cells[{r, "wio"}];
+    std::string verdict;
+    if (!l.ok || !s.ok || !w.ok) {
+      verdict = "not evaluated (a method is missing or failed)";
+      ordering = false;
+    } else {
+      const bool ls = l.eval.paper.t_percent < s.eval.paper.t_percent;
+      const bool sw = s.eval.paper.t_percent < w.eval.paper.t_percent;
+      verdict = std::string(ls && sw ? "holds" : "DOES NOT HOLD") + " (" + fmt("%.2f", l.eval.paper.t_percent) +
+                " / " + fmt("%.2f", s.eval.paper.t_percent) + " / " + fmt("%.2f", w.eval.paper.t_percent) + ")";
+      ordering = ordering && ls && sw;
+    }
+    std::printf("  %-10s %s\n", specs[r].scenario, verdict.c_str());
+    md << "- " << specs[r].scenario << ": " << verdict << "\n";
+  }
+  md << "\nTotal wall time: " << fmt("%.0f", total_wall) << " s\n";
+  std::printf("\ntotal wall time %.0f s; wrote %s/table1.md and %s/table1.csv\n", total_wall, o.out_dir.c_str(),
+              o.out_dir.c_str());
+  std::ofstream(fs::path(o.out_dir) / "table1.md") << md.str();
+  std::ofstream(fs::path(o.out_dir) / "table1.csv") << csv.str();
+  if (!ordering) spdlog::warn("table1: the paper's ordering does not hold on every run");
+  return all_ok;
+}
+
+}  // namespace lion::cli

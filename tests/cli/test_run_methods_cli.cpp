@@ -1,0 +1,124 @@
+// The CLI end to end: `lion run --method wio|hero` on a simulated bag, `lion bench
+// pipeline` and `lion bench table1 --quick` (real processes, real files).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "lion/eval/evaluate.h"
+#include "lion/io/tum.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  std::string out;
+  int status = -1;
+};
+
+Result run(const std::string& cmd) {
+  Result r;
+  FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string lion() { return std::string(LION_CLI); }
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> v;
+  std::string l;
+  while (std::getline(in, l)) v.push_back(l);
+  return v;
+}
+
+/// Each test simulates into its own directory: ctest runs the cases as parallel processes.
+class RunMethodsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(LION_BINARY_DIR) /
+           ("test-cli-run-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    const Result r = run(lion() + " simulate --scenario arch-coal-mine --duration 14 --seed 3 --out " +
+                         (dir_ / "sim").string());
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  fs::path bag() const { return dir_ / "sim" / "arch-coal-mine.bag"; }
+  fs::path dir_;
+};
+
+TEST_F(RunMethodsCli, WioWritesItsOdometry) {
+  const Result r = run(lion() + " run " + bag().string() + " --config " + (dir_ / "sim/calibration.yaml").string() +
+                       " --method wio --out " + (dir_ / "wio").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("lion run (wio)"), std::string::npos) << r.out;
+  const lion::Trajectory est = lion::readTum((dir_ / "wio/odometry.tum").string());
+  const lion::Trajectory gt = lion::readTum((dir_ / "sim/groundtruth.tum").string());
+  EXPECT_GT(est.size(), 2000u);  // IMU rate
+  EXPECT_FALSE(fs::exists(dir_ / "wio/keyframes.tum")) << "WIO has no keyframes";
+  const lion::EvalResult e = lion::evaluate(gt, est, lion::EvalConfig{});
+  EXPECT_LT(e.paper.final_position_error, 1.0);
+}
+
+TEST_F(RunMethodsCli, HeroWritesSupervisedOdometryAndSwitches) {
+  const Result r = run(lion() + " run " + bag().string() + " --config " + (dir_ / "sim/calibration.yaml").string() +
+                       " --method hero --out " + (dir_ / "hero").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto sw = lines(dir_ / "hero/switches.csv");
+  ASSERT_GE(sw.size(), 2u);
+  EXPECT_EQ(sw[0], "t,from,to,reason");
+  EXPECT_NE(sw[1].find(",none,lion,start"), std::string::npos) << sw[1];
+  for (const char* f : {"odometry.tum", "keyframes.tum", "observability.csv", "extrinsics.csv", "health.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / "hero" / f)) << f;
+  const lion::Trajectory est = lion::readTum((dir_ / "hero/odometry.tum").string());
+  const lion::Trajectory gt = lion::readTum((dir_ / "sim/groundtruth.tum").string());
+  const lion::EvalResult e = lion::evaluate(gt, est, lion::EvalConfig{});
+  EXPECT_LT(e.paper.final_position_error, 1.0);
+}
+
+TEST_F(RunMethodsCli, UnknownMethodIsAnError) {
+  const Result r = run(lion() + " run " + bag().string() + " --method gps --out " + (dir_ / "x").string());
+  EXPECT_NE(r.status, 0);
+}
+
+TEST(BenchCli, PipelineReportsPerScanCost) {
+  const fs::path out = fs::path(LION_BINARY_DIR) / "test-cli-bench-pipeline";
+  fs::remove_all(out);
+  const Result r = run(lion() + " bench pipeline --scenario arch-coal-mine --duration 8 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("per scan, whole pipeline"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("per IMU-rate output: median"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "stats.yaml"));
+}
+
+TEST(BenchCli, Table1QuickRunsEveryMethodOnEveryRun) {
+  const fs::path out = fs::path(LION_BINARY_DIR) / "test-cli-bench-table1";
+  fs::remove_all(out);
+  const Result r = run(lion() + " bench table1 --quick --quick-duration 20 --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto csv = lines(out / "table1.csv");
+  ASSERT_EQ(csv.size(), 1u + 4u * 3u) << r.out;  // header + 4 runs x 3 methods
+  for (const char* run_name : {"tunnel-a1", "tunnel-a2", "tunnel-b1", "tunnel-b2"}) {
+    EXPECT_TRUE(fs::exists(out / run_name / "groundtruth.tum")) << run_name;
+    for (const char* m : {"wio", "scan-to-scan", "lion"})
+      EXPECT_TRUE(fs::exists(out / run_name / m / "odometry.tum")) << run_name << " " << m;
+  }
+  EXPECT_TRUE(fs::exists(out / "table1.md"));
+  EXPECT_NE(r.out.find("Scan-To-Scan"), std::string::npos);
+  EXPECT_NE(r.out.find("ordering"), std::string::npos);
+  // Every cell was evaluated (no "failed").
+  EXPECT_EQ(r.out.find("FAILED"), std::string::npos) << r.out;
+}
+
+}  // namespace

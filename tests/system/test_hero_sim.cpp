@@ -1,0 +1,113 @@
+// HeRO end to end on the simulator: LION's lidar input removed for 2 s mid-run hands the
+// output over to WIO and back, the IMU-rate output never stops and does not jump.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lion/hero/hero_runner.h"
+#include "sim_run.h"
+
+namespace lion::test {
+namespace {
+
+struct HeroSimRun {
+  Trajectory gt, out;
+  std::vector<hero::SupervisedOutput> outputs;
+  std::vector<hero::SwitchRecord> switches;
+  std::size_t imu_sent = 0;
+};
+
+HeroSimRun runHeroOnSimulation(const sim::Scenario& scenario, double duration, const Mutator& mutate) {
+  sim::SimulatorOptions so;
+  so.seed = 1;
+  so.duration = duration;
+  sim::Simulator simulator(scenario, so);
+  const LionConfig config = sim::calibrationConfig(simulator);
+  HeroSimRun run;
+  hero::HeroCallbacks cb;
+  cb.on_odometry = [&](const hero::SupervisedOutput& o) {
+    run.outputs.push_back(o);
+    run.out.push_back({o.odometry.t, o.odometry.T_W_B});
+  };
+  cb.on_switch = [&](const hero::SwitchRecord& r) { run.switches.push_back(r); };
+  hero::HeroRunner hero(config, cb);
+  sim::SimMessage m;
+  while (simulator.next(m)) {
+    if (mutate && !mutate(m)) continue;
+    switch (m.kind) {
+      case sim::SimMessage::Kind::kImu:
+        hero.addImu(m.imu);
+        ++run.imu_sent;
+        break;
+      case sim::SimMessage::Kind::kLidar: hero.addLidar(m.lidar); break;
+      case sim::SimMessage::Kind::kWheel: hero.addWheel(m.wheel); break;
+      case sim::SimMessage::Kind::kGroundTruth: run.gt.push_back({m.ground_truth.t, m.ground_truth.T_W_B}); break;
+    }
+  }
+  hero.finish();
+  return run;
+}
+
+/// Ground-truth position at t (linear interpolation).
+Vec3 gtAt(const Trajectory& gt, double t) {
+  for (std::size_t k = 1; k < gt.size(); ++k) {
+    if (gt[k].t >= t) {
+      const double a = (t - gt[k - 1].t) / (gt[k].t - gt[k - 1].t);
+      return (1 - a) * gt[k - 1].T.translation() + a * gt[k].T.translation();
+    }
+  }
+  return gt.back().T.translation();
+}
+
+TEST(HeroSim, LidarDropoutHandsOverToWioAndBack) {
+  // arch-coal-mine: LION is active (kappa below the threshold) for the first ~8 s.
+  const sim::Scenario scenario = loadTestScenario("arch-coal-mine");
+  const double t_drop = scenario.start_time + 3.5, t_back = scenario.start_time + 5.5;
+  const auto drop_lidar = [&](sim::SimMessage& m) {
+    return !(m.kind == sim::SimMessage::Kind::kLidar && m.lidar.stamp >= t_drop && m.lidar.stamp < t_back);
+  };
+  const HeroSimRun run = runHeroOnSimulation(scenario, 12.0, drop_lidar);
+  ASSERT_FALSE(run.outputs.empty());
+
+  // Switches: start on LION; to WIO once the lidar timeout passes; back after recover_hold.
+  const HeroConfig hc;
+  bool to_wio = false, back = false;
+  for (const auto& s : run.switches) {
+    std::printf("switch t=%.3f %s -> %s: %s\n", s.t, s.from.c_str(), s.to.c_str(), s.reason.c_str());
+    if (s.to == "wio" && s.t > t_drop && s.t < t_drop + 0.1 + hc.lidar_timeout + 0.1) {
+      to_wio = true;
+      EXPECT_NE(s.reason.find("lidar"), std::string::npos) << s.reason;
+    }
+    if (to_wio && s.to == "lion" && s.t >= t_back + hc.recover_hold - 0.2) back = true;
+  }
+  EXPECT_EQ(run.switches.front().to, "lion");
+  EXPECT_TRUE(to_wio) << "no hand-over to WIO during the lidar dropout";
+  EXPECT_TRUE(back) << "no return to LION after the lidar came back";
+
+  // The output never stops (one per IMU sample after the start) and does not jump at a
+  // switch: the step across each switch matches the ground-truth step within 1 mm.
+  double max_dt = 0.0, max_jump = 0.0;
+  for (std::size_t k = 1; k < run.outputs.size(); ++k) {
+    const auto& a = run.outputs[k - 1].odometry;
+    const auto& b = run.outputs[k].odometry;
+    max_dt = std::max(max_dt, b.t - a.t);
+    if (run.outputs[k].source == run.outputs[k - 1].source) continue;  // not a switch
+    const Vec3 d_out = b.T_W_B.translation() - a.T_W_B.translation();
+    const Vec3 d_gt = gtAt(run.gt, b.t) - gtAt(run.gt, a.t);
+    max_jump = std::max(max_jump, (d_out - d_gt).norm());
+  }
+  std::printf("outputs %zu of %zu IMU samples, max interval %.4f s, max step error %.5f m\n", run.outputs.size(),
+              run.imu_sent, max_dt, max_jump);
+  EXPECT_LT(max_dt, 0.0051);
+  EXPECT_LT(max_jump, 1e-3);
+  EXPECT_GT(run.outputs.size(), run.imu_sent * 8 / 10);
+
+  // And the supervised output stays accurate through the dropout.
+  const EvalResult r = evaluateRun(run.gt, run.out);
+  std::printf("hero with a 2 s lidar dropout: t=%.2f%%, final %.3f m\n", r.paper.t_percent,
+              r.paper.final_position_error);
+  EXPECT_LT(r.paper.final_position_error, 1.5);
+}
+
+}  // namespace
+}  // namespace lion::test
