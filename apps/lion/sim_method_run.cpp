@@ -215,9 +215,9 @@ MethodRunStats runMethodOnSimulation(const sim::Scenario& scenario, const Method
         last_p = p;
         have_gt = true;
         if (gt_out.is_open()) gt_out << formatTumLine(m.ground_truth.t, m.ground_truth.T_W_B) << '\n';
-        if (m.ground_truth.t >= next_rss) {
+        if (stats.rss_kb.empty() || m.ground_truth.t >= next_rss) {
           stats.rss_kb.emplace_back(m.ground_truth.t, currentRssKb());
-          next_rss += o.rss_sample_period;
+          next_rss = m.ground_truth.t + o.rss_sample_period;
         }
         break;
       }

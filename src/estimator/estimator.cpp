@@ -87,7 +87,7 @@ void Estimator::addLidar(const LidarScan& scan) {
     return;
   }
   ++d.summary.scans;
-  d.pending_scans.push_back({scan, d.lidar_guard.stats().in_gap});
+  d.pending_scans.push_back({scan, d.lidar_guard.stats().in_gap, scanEndTime(scan)});
   // Bound the queue: with no IMU coming, scans must not pile up.
   if (d.pending_scans.size() > 50) {
     if (d.method == EstimatorMethod::kScanToScan && d.imu.empty()) {

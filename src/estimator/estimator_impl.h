@@ -31,6 +31,7 @@ struct Estimator::Impl {
   struct PendingScan {
     LidarScan scan;
     bool after_gap = false;              ///< a lidar gap preceded this scan
+    double t_end = 0.0;                  ///< scanEndTime(scan), computed once (a pass over the points)
   };
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU

@@ -83,7 +83,7 @@ void Estimator::Impl::processReadyScans(bool flush) {
   while (!pending_scans.empty()) {
     const LidarScan& scan = pending_scans.front().scan;
     const bool after_gap = pending_scans.front().after_gap;
-    const double t_end = scanEndTime(scan);
+    const double t_end = pending_scans.front().t_end;
     if (no_imu_mode) {
       processScanToScan(scan, t_end);
     } else if (!initialized) {

@@ -186,22 +186,23 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
   std::printf("extrinsic after %.1f s: (%.4f, %.4f, %.4f), error %.4f m (y %.4f m)\n",
               run.keyframe_outputs.back().t - run.keyframe_outputs.front().t, est.x(), est.y(), est.z(),
               (est - truth).norm(), std::abs(est.y() - truth.y()));
-  // Measured 2026-12-13: y within 5 mm after ~21 s of motion; z (lever arm along gravity,
-  // excited only by the floor's gentle roll and pitch) stays about 2 cm off.
+  // Measured 2026-12-13 (27 s run, ~23 s of motion): (-0.0036, 0.0913, 0.0110), y 8.7 mm
+  // off, 14.5 mm in all; z (the lever arm along gravity, excited only by the floor's
+  // gentle roll and pitch) is the slowest to converge.
   EXPECT_LT(std::abs(est.y() - truth.y()), 0.01);
   EXPECT_LT(std::abs(est.x() - truth.x()), 0.01);
   EXPECT_LT((est - truth).norm(), 0.04);
 }
 
-// Beyond the paper: the wheel factor with the degeneracy-aware lidar factor (defaults)
-// against plain LION in the shaft.
+// Beyond the paper: the wheel factor with the degeneracy-aware lidar factor (off by
+// default) against plain LION in the shaft.
 TEST(LionSim, WheelAndDegeneracyAwareFusionBeatPlainLionInTheShaft) {
   const sim::Scenario& m = mine();
-  const SimRun fused = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
-  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
-    c.odometry.wheel_factor = false;
-    c.odometry.degeneracy_aware = false;
+  const SimRun fused = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
+    c.odometry.wheel_factor = true;
+    c.odometry.degeneracy_aware = true;
   });
+  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
   const EvalResult ef = evaluateRun(fused.gt, fused.odometry);
   const EvalResult ep = evaluateRun(plain.gt, plain.odometry);
   std::printf("40 s shaft: fused t(%%) %.2f final %.3f m (%zu degenerate scans) | plain t(%%) %.2f final %.3f m\n",

@@ -20,17 +20,19 @@ struct OdometryConfig : cfg::Section {
   /// Speeds above this are treated as divergence: the smoother is re-initialized [m/s].
   double max_speed = 20.0;
 
-  /// Beyond the paper (issue 6 §5). Degeneracy-aware lidar factor: translation directions
+  /// Beyond the paper (issue 6 §5), off by default: better in the shaft and on two of the
+  /// four tunnel runs, worse on the others and in the office (README, "Lidar slip").
+  /// Degeneracy-aware lidar factor: translation directions
   /// of the GICP information with lambda_max / lambda > degeneracy_ratio (rotation
   /// eliminated) keep only degenerate_weight of their information (0: removed), so the
   /// lidar factor constrains only what the scene observes (lion/lidar/degeneracy.h).
-  bool degeneracy_aware = true;
+  bool degeneracy_aware = false;
   double degeneracy_ratio = 10.0;
   double degenerate_weight = 0.0;
   /// Wheel factor: each keyframe gets the body velocity measured by the wheels (forward
   /// speed averaged over wheel_window around the keyframe time; zero lateral and vertical
   /// speed), wheel frame wio.T_B_wheel (lion/backend/wheel_factor.h).
-  bool wheel_factor = true;
+  bool wheel_factor = false;
   double wheel_speed_sigma = 0.05;     ///< [m/s]
   double wheel_lateral_sigma = 0.05;   ///< [m/s]
   double wheel_vertical_sigma = 0.05;  ///< [m/s]
