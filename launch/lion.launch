@@ -5,7 +5,7 @@
      (XML comments cannot hold two dashes, so the full command lines are in the README.) -->
 <launch>
   <arg name="config" default="" doc="YAML config, the file `lion run --config` takes (empty: built-in defaults)"/>
-  <arg name="method" default="lion" doc="lion | scan-to-scan"/>
+  <arg name="method" default="lion" doc="lion | scan-to-scan | hero (LION and WIO under the supervisor)"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_link" doc="frame of the IMU body B: the published pose is T_odom_B"/>
   <arg name="publish_tf" default="true"/>

@@ -1,6 +1,8 @@
 // lion_node: subscribers -> reorder buffer -> worker thread -> Estimator -> publishers.
 #include "lion_node.h"
 
+#include <cstdio>
+
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -35,7 +37,24 @@ LionNode::LionNode(ros::NodeHandle nh, ros::NodeHandle pnh, NodeSettings setting
   cb.on_odometry = [this](const OdometryOutput& o) { publishOdometry(o); };
   cb.on_keyframe = [this](const KeyframeOutput& k) { publishKeyframe(k); };
   cb.on_health = [this](const HealthOutput& h) { onHealth(h); };
-  estimator_ = std::make_unique<Estimator>(settings_.config, settings_.method, cb);
+  if (settings_.supervisor) {
+    hero::HeroCallbacks hc;
+    hc.lion = cb;
+    hc.lion.on_odometry = nullptr;  // the supervised stream is published instead
+    hc.on_odometry = [this](const hero::SupervisedOutput& o) { publishOdometry(o.odometry); };
+    hc.on_switch = [this](const hero::SwitchRecord& r) {
+      if (!r.from.empty()) ++switches_;
+      active_source_ = r.to;
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%.3f ", r.t);
+      last_switch_ = buf + (r.from.empty() ? std::string("none") : r.from) + " -> " + r.to + ": " + r.reason;
+      ROS_WARN("lion_node supervisor: %s", last_switch_.c_str());
+      publishHealth();
+    };
+    hero_ = std::make_unique<hero::HeroRunner>(settings_.config, hc);
+  } else {
+    estimator_ = std::make_unique<Estimator>(settings_.config, settings_.method, cb);
+  }
   path_.header.frame_id = settings_.odom_frame;
 
   odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odometry", 400);
@@ -142,12 +161,16 @@ void LionNode::process(const SensorMessage& msg) {
   latest_stamp_ = std::max(latest_stamp_, msg.t);
   try {
     switch (msg.kind) {
-      case SensorMessage::Kind::kImu: estimator_->addImu(msg.imu); break;
+      case SensorMessage::Kind::kImu:
+        if (hero_) hero_->addImu(msg.imu); else estimator_->addImu(msg.imu);
+        break;
       case SensorMessage::Kind::kLidar:
         if (cloud_pub_.getNumSubscribers() > 0) cloud_.addScan(msg.lidar);
-        estimator_->addLidar(msg.lidar);
+        if (hero_) hero_->addLidar(msg.lidar); else estimator_->addLidar(msg.lidar);
         break;
-      case SensorMessage::Kind::kWheel: estimator_->addWheel(msg.wheel); break;
+      case SensorMessage::Kind::kWheel:
+        if (hero_) hero_->addWheel(msg.wheel); else estimator_->addWheel(msg.wheel);
+        break;
     }
   } catch (const std::exception& e) {
     ++estimator_exceptions_;
@@ -178,6 +201,8 @@ void LionNode::publishKeyframe(const KeyframeOutput& k) {
 }
 
 void LionNode::onHealth(const HealthOutput& h) {
+  health_ = h;
+  have_health_ = true;
   if (h.state == HealthState::kError) ++error_events_;
   if (h.reason == "smoother re-initialized") ++smoother_resets_;
   // State changes go out at once; the periodic report carries the rest.
@@ -201,7 +226,11 @@ void LionNode::publishHealth() {
   }
   const auto now = WallClock::now();
   const double period = std::max(1e-3, seconds(now - last_period_time_));
-  const HealthOutput h = estimator_->health();
+  HealthOutput h = health_;  // the last one LION reported (the supervisor may run without LION)
+  if (estimator_) h = estimator_->health();
+  if (hero_) {
+    if (const auto lh = hero_->lionHealth()) h = *lh;
+  }
   last_published_state_ = h.state;
 
   diagnostic_msgs::DiagnosticArray arr;
@@ -215,7 +244,11 @@ void LionNode::publishHealth() {
   addValue(est, "state", std::string(toString(h.state)));
   addValue(est, "method", std::string(toString(settings_.method)));
   addValue(est, "active_source", activeSource());
-  addValue(est, "supervisor", std::string("off"));
+  addValue(est, "supervisor", std::string(hero_ ? "on" : "off"));
+  if (hero_) {
+    addValue(est, "switches", switches_);
+    addValue(est, "last_switch", last_switch_);
+  }
   addValue(est, "kappa", h.kappa);
   addValue(est, "imu_rate", h.imu_rate);
   addValue(est, "lidar_rate", h.lidar_rate);

@@ -23,6 +23,7 @@
 
 #include "keyframe_cloud.h"
 #include "lion/estimator/estimator.h"
+#include "lion/hero/hero_runner.h"
 #include "lion/io/ros_convert.h"
 #include "node_settings.h"
 #include "reorder_buffer.h"
@@ -52,9 +53,9 @@ class LionNode {
   void publishKeyframe(const KeyframeOutput& k);
   void onHealth(const HealthOutput& h);
   void publishHealth();
-  /// The odometry source on the output. Hook for the supervisor (hero): when it runs, it
-  /// should say which source (lion, wio, ...) it forwards; without it, always "lion".
-  std::string activeSource() const { return "lion"; }
+  /// The odometry source on the output: the supervisor's active source with ~method hero,
+  /// else the estimator's method.
+  std::string activeSource() const { return hero_ ? active_source_ : std::string(toString(settings_.method)); }
 
   NodeSettings settings_;
   ros::NodeHandle nh_, pnh_;
@@ -72,7 +73,11 @@ class LionNode {
   std::atomic<bool> stop_{false};
 
   // Worker-thread state.
-  std::unique_ptr<Estimator> estimator_;
+  std::unique_ptr<Estimator> estimator_;      ///< without the supervisor
+  std::unique_ptr<hero::HeroRunner> hero_;    ///< ~method hero
+  std::string active_source_ = "none";
+  std::size_t switches_ = 0;
+  std::string last_switch_;
   KeyframeCloud cloud_;
   nav_msgs::Path path_;
   HealthOutput health_;

@@ -18,6 +18,7 @@ struct NodeSettings {
   std::string config_path;              ///< "" = built-in defaults
   LionConfig config;
   EstimatorMethod method = EstimatorMethod::kLion;
+  bool supervisor = false;   ///< ~method hero: LION and WIO under the HeRO supervisor (hero section)
   std::string odom_frame = "odom";      ///< W
   std::string base_frame = "base_link"; ///< B, the IMU body (the estimator's pose is T_W_B)
   bool publish_tf = true;

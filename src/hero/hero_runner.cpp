@@ -91,6 +91,11 @@ void HeroRunner::finish() {
   if (lion_estimator_) lion_estimator_->finish();
 }
 
+std::optional<HealthOutput> HeroRunner::lionHealth() const {
+  if (!lion_estimator_) return std::nullopt;
+  return lion_estimator_->health();
+}
+
 std::optional<EstimatorSummary> HeroRunner::lionSummary() const {
   if (!lion_estimator_) return std::nullopt;
   return lion_estimator_->summary();

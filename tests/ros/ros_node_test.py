@@ -129,18 +129,18 @@ def health_values(arr):
     return vals
 
 
-def online_run(rate, args, env, master, bag, config, logdir, offline):
+def online_run(rate, args, env, master, bag, config, logdir, offline, method="lion"):
     """One playback at `rate`; returns the measurements."""
     import rosbag  # Debian's python3-rosbag
 
-    tag = "r%g" % rate
+    tag = "r%g" % rate + ("" if method == "lion" else "_" + method)
     out_bag = os.path.join(args.work, "online_%s.bag" % tag)
     if os.path.exists(out_bag):
         os.remove(out_bag)
     # lion_node through launch/lion.launch (its params; roslaunch joins the running roscore).
     lenv = dict(env)
     lenv["ROS_PACKAGE_PATH"] = os.path.join(os.path.dirname(os.path.abspath(args.node)), "..", "ros")
-    node = start("lion_node_" + tag, ["roslaunch", LAUNCH, "config:=" + config], lenv, logdir)
+    node = start("lion_node_" + tag, ["roslaunch", LAUNCH, "config:=" + config, "method:=" + method], lenv, logdir)
     rec = start("record_" + tag, ["rosbag", "record", "--tcpnodelay", "-O", out_bag, "/lion_node/odometry",
                                   "/lion_node/health", "/lion_node/keyframes", "__name:=lion_recorder"], env, logdir)
 
@@ -324,6 +324,18 @@ def main():
     check(m3["max_step"] < 0.1, "rate 3: no jump between consecutive outputs (< 0.1 m)", errors)
     check(m3["matched"] >= 0.9 * len(offline), "rate 3: >= 90 % of the offline stamps published", errors)
     check(m3["health"] >= 2, "rate 3: ~health published", errors)
+
+    # The supervisor in the node (~method hero): same output as `lion run --method hero`.
+    run_checked([args.lion, "run", bag, "--config", config, "--method", "hero", "--out",
+                 os.path.join(args.work, "offline_hero")], env, "lion run --method hero", 120)
+    offline_hero = read_tum(os.path.join(args.work, "offline_hero", "odometry.tum"))
+    mh = online_run(1.0, args, env, master, bag, config, logdir, offline_hero, "hero")
+    report(mh)
+    hh = mh["final_health"]
+    check(abs(mh["output_rate"] - IMU_RATE) <= 0.05 * IMU_RATE, "hero: odometry at IMU rate within 5 %", errors)
+    check(mh["max_diff"] < 0.01, "hero: online supervised trajectory within 1 cm of offline", errors)
+    check(hh.get("supervisor") == "on" and hh.get("active_source") in ("lion", "wio"),
+          "hero: ~health carries the supervisor and its active source", errors)
     if errors:
         log("ros_node_live: %d of %d checks failed" % (len(errors), len(CHECKS)))
         log("logs: " + logdir)

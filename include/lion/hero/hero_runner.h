@@ -41,6 +41,8 @@ class HeroRunner {
   const Supervisor& supervisor() const { return supervisor_; }
   /// LION's summary (nullopt when LION is not one of the sources).
   std::optional<EstimatorSummary> lionSummary() const;
+  /// LION's current health (nullopt when LION is not one of the sources).
+  std::optional<HealthOutput> lionHealth() const;
   std::size_t outputs() const { return outputs_; }
 
  private:
