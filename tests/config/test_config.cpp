@@ -20,7 +20,7 @@ TEST(Config, DefaultsAreValid) {
   EXPECT_NO_THROW(validateConfig(c));
   EXPECT_EQ(c.imu.topic, "/imu/data");
   EXPECT_DOUBLE_EQ(c.imu.gravity, 9.81);
-  EXPECT_TRUE(c.extrinsics.estimate_online);
+  EXPECT_FALSE(c.extrinsics.estimate_online);  // measured better fixed (sensor_config.h)
 }
 
 TEST(Config, ReadsTheDocumentedKeys) {
@@ -30,14 +30,14 @@ lidar: {topic: /os_cloud_node/points, min_range: 0.8, max_range: 80.0}
 wheel: {topic: /husky/odom}
 extrinsics:
   T_B_L: {translation: [0.0, 0.1, 0.0], rotation_xyzw: [0.0, 0.0, 0.0, 1.0]}
-  estimate_online: false
+  estimate_online: true
 )");
   EXPECT_DOUBLE_EQ(c.imu.accel_noise_density, 0.003);
   EXPECT_DOUBLE_EQ(c.imu.gravity, 9.80);
   EXPECT_EQ(c.lidar.topic, "/os_cloud_node/points");
   EXPECT_DOUBLE_EQ(c.lidar.min_range, 0.8);
   EXPECT_EQ(c.wheel.topic, "/husky/odom");
-  EXPECT_FALSE(c.extrinsics.estimate_online);
+  EXPECT_TRUE(c.extrinsics.estimate_online);
   EXPECT_NEAR(c.extrinsics.T_B_L.toPose().translation().y(), 0.1, 1e-12);
   // Untouched keys keep their defaults.
   EXPECT_DOUBLE_EQ(c.gicp.max_correspondence_distance, GicpConfig{}.max_correspondence_distance);

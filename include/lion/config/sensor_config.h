@@ -91,7 +91,11 @@ struct PoseConfig : cfg::Section {
 
 struct ExtrinsicsConfig : cfg::Section {
   PoseConfig T_B_L;                     ///< maps lidar points into the IMU body frame
-  bool estimate_online = true;
+  /// Estimate T_B_L in the smoother (prior: T_B_L with the sigmas below). Off by default:
+  /// started from the true extrinsic, the online estimate wanders (z by ~10 cm over the
+  /// long tunnel runs) and costs accuracy (tunnel-b2: 3.30 % online, 0.70 % fixed); turn
+  /// it on to calibrate (the `calibration` scenario: y within 1 cm after ~20 s of motion).
+  bool estimate_online = false;
   double prior_sigma_translation = 0.2; ///< [m]
   double prior_sigma_rotation = 0.0873; ///< [rad] (5 deg)
 
