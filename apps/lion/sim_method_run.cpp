@@ -52,13 +52,11 @@ class TimedMethod {
       hero::HeroCallbacks cb;
       cb.lion = callbacks(false);
       cb.on_odometry = [this](const hero::SupervisedOutput& o) {
-        const auto t0 = Clock::now();
-        writer_.odometry(o.odometry);
-        writer_ms_ += msSince(t0);
+        write([&] { writer_.odometry(o.odometry); });
         ++outputs_;
       };
       cb.on_switch = [this](const hero::SwitchRecord& r) {
-        writer_.switchEvent(r.t, r.from, r.to, r.reason);
+        write([&] { writer_.switchEvent(r.t, r.from, r.to, r.reason); });
         ++switches_;
       };
       writer_.enableSwitches();
@@ -69,46 +67,30 @@ class TimedMethod {
   }
 
   void addImu(const ImuSample& s, MethodRunStats& stats) {
-    scan_done_ = false;
-    writer_ms_ = 0.0;
-    const auto t0 = Clock::now();
-    if (wio_) {
-      if (const auto o = wio_->addImu(s)) {
-        const auto tw = Clock::now();
-        writer_.odometry(*o);
-        writer_ms_ += msSince(tw);
-        ++outputs_;
+    const double ms = timed([&] {
+      if (wio_) {
+        if (const auto o = wio_->addImu(s)) {
+          write([&] { writer_.odometry(*o); });
+          ++outputs_;
+        }
+      } else if (hero_) {
+        hero_->addImu(s);
+      } else {
+        estimator_->addImu(s);
       }
-    } else if (hero_) {
-      hero_->addImu(s);
-    } else {
-      estimator_->addImu(s);
-    }
-    const double ms = msSince(t0) - writer_ms_;  // the estimator's time, not the file writing
-    if (scan_done_) {
-      stats.scan_ms.push_back(ms + pending_lidar_ms_);
-      pending_lidar_ms_ = 0.0;
-    } else {
-      stats.output_us.push_back(ms * 1e3);
-    }
+    });
+    if (!recordScan(ms, stats)) stats.output_us.push_back(ms * 1e3);
   }
   void addLidar(const LidarScan& scan, MethodRunStats& stats) {
     if (wio_) return;
-    scan_done_ = false;
-    writer_ms_ = 0.0;
-    const auto t0 = Clock::now();
-    if (hero_) {
-      hero_->addLidar(scan);
-    } else {
-      estimator_->addLidar(scan);
-    }
-    const double ms = msSince(t0) - writer_ms_;
-    if (scan_done_) {
-      stats.scan_ms.push_back(ms + pending_lidar_ms_);
-      pending_lidar_ms_ = 0.0;
-    } else {
-      pending_lidar_ms_ += ms;  // counted with the scan when it is processed
-    }
+    const double ms = timed([&] {
+      if (hero_) {
+        hero_->addLidar(scan);
+      } else {
+        estimator_->addLidar(scan);
+      }
+    });
+    if (!recordScan(ms, stats)) pending_lidar_ms_ += ms;  // counted with the scan when it is processed
   }
   void addWheel(const WheelSample& w) {
     if (wio_) wio_->addWheel(w);
@@ -127,29 +109,42 @@ class TimedMethod {
     EstimatorCallbacks cb;
     if (odometry) {
       cb.on_odometry = [this](const OdometryOutput& o) {
-        const auto t0 = Clock::now();
-        writer_.odometry(o);
-        writer_ms_ += msSince(t0);
+        write([&] { writer_.odometry(o); });
         ++outputs_;
       };
     }
     cb.on_keyframe = [this](const KeyframeOutput& k) {
-      const auto t0 = Clock::now();
-      writer_.keyframe(k);
-      writer_ms_ += msSince(t0);
+      write([&] { writer_.keyframe(k); });
       scan_done_ = true;
     };
-    cb.on_observability = [this](const ObservabilityOutput& o) {
-      const auto t0 = Clock::now();
-      writer_.observability(o);
-      writer_ms_ += msSince(t0);
-    };
-    cb.on_health = [this](const HealthOutput& h) {
-      const auto t0 = Clock::now();
-      writer_.health(h);
-      writer_ms_ += msSince(t0);
-    };
+    cb.on_observability = [this](const ObservabilityOutput& o) { write([&] { writer_.observability(o); }); };
+    cb.on_health = [this](const HealthOutput& h) { write([&] { writer_.health(h); }); };
     return cb;
+  }
+
+  /// A file write inside a timed call: its time is not the method's.
+  template <class F>
+  void write(F&& f) {
+    const auto t0 = Clock::now();
+    f();
+    writer_ms_ += msSince(t0);
+  }
+  /// Wall time of one call into the method [ms], file writing excluded.
+  template <class F>
+  double timed(F&& f) {
+    scan_done_ = false;
+    writer_ms_ = 0.0;
+    const auto t0 = Clock::now();
+    f();
+    return msSince(t0) - writer_ms_;
+  }
+  /// When the call processed a scan: records it (with the lidar hand-in time still
+  /// pending) and returns true.
+  bool recordScan(double ms, MethodRunStats& stats) {
+    if (!scan_done_) return false;
+    stats.scan_ms.push_back(ms + pending_lidar_ms_);
+    pending_lidar_ms_ = 0.0;
+    return true;
   }
 
   RunWriter& writer_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "lion/estimator/input_guard.h"
+
 namespace lion::hero {
 
 namespace {
@@ -81,8 +83,7 @@ void HeroRunner::addLidar(const LidarScan& scan) {
 }
 
 void HeroRunner::addWheel(const WheelSample& wheel) {
-  const bool finite = std::isfinite(wheel.t) && std::isfinite(wheel.v_forward) && std::isfinite(wheel.yaw_rate);
-  if (wio_ >= 0 && finite) supervisor_.monitor(wio_).input(SourceInput::kWheel, wheel.t);
+  if (wio_ >= 0 && isFinite(wheel)) supervisor_.monitor(wio_).input(SourceInput::kWheel, wheel.t);
   if (lion_estimator_) lion_estimator_->addWheel(wheel);
   if (wio_odometry_) wio_odometry_->addWheel(wheel);
 }

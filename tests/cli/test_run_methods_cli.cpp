@@ -1,14 +1,13 @@
 // The CLI end to end: `lion run --method wio|hero` on a simulated bag, `lion bench
 // pipeline` and `lion bench table1 --quick` (real processes, real files).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "common/run_command.h"
 #include "lion/eval/evaluate.h"
 #include "lion/io/tum.h"
 
@@ -16,22 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  std::string out;
-  int status = -1;
-};
+using Result = lion::test::CommandResult;
 
-Result run(const std::string& cmd) {
-  Result r;
-  FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+/// The command with its stderr merged into the output.
+Result run(const std::string& cmd) { return lion::test::runCommand(cmd + " 2>&1"); }
 
 std::string lion() { return std::string(LION_CLI); }
 

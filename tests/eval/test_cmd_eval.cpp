@@ -1,33 +1,19 @@
 // `lion eval` end to end: table, JSON, and clear errors for empty and non-overlapping files.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
 
+#include "common/run_command.h"
 #include "fixtures.h"
 
 namespace lion {
 namespace {
 
-struct CliResult {
-  int status = -1;
-  std::string out;
-};
-
-CliResult runCli(const std::string& args) {
-  CliResult r;
-  const std::string cmd = std::string(LION_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  r.status = pclose(pipe);
-  return r;
+test::CommandResult runCli(const std::string& args) {
+  return test::runCommand(std::string(LION_CLI) + " " + args + " 2>&1");
 }
 
 class CmdEval : public ::testing::Test {
@@ -49,11 +35,11 @@ TEST_F(CmdEval, TableAndJsonOfAScaledEstimate) {
   for (auto& p : est) p.T.translation().x() *= 1.01;
   writeTum(path("gt.tum"), gt);
   writeTum(path("est.tum"), est);
-  const CliResult table = runCli("eval --gt " + path("gt.tum") + " --est " + path("est.tum"));
+  const test::CommandResult table = runCli("eval --gt " + path("gt.tum") + " --est " + path("est.tum"));
   ASSERT_EQ(table.status, 0) << table.out;
   EXPECT_NE(table.out.find("t (drift)"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("100.00"), std::string::npos) << table.out;  // path length
-  const CliResult json = runCli("eval --json --rpe-delta 5 --gt " + path("gt.tum") + " --est " + path("est.tum"));
+  const test::CommandResult json = runCli("eval --json --rpe-delta 5 --gt " + path("gt.tum") + " --est " + path("est.tum"));
   ASSERT_EQ(json.status, 0) << json.out;
   EXPECT_NE(json.out.find("\"delta_m\": 5"), std::string::npos) << json.out;
   EXPECT_NE(json.out.find("\"final_position_error_m\": 1"), std::string::npos) << json.out;
@@ -63,13 +49,13 @@ TEST_F(CmdEval, ClearErrors) {
   writeTum(path("gt.tum"), testing::straightLine(100, 0.1, 1.0));
   writeTum(path("late.tum"), testing::straightLine(100, 0.1, 1.0, 5000.0));
   { std::ofstream(path("empty.tum")) << "# no poses\n"; }
-  const CliResult empty = runCli("eval --gt " + path("gt.tum") + " --est " + path("empty.tum"));
+  const test::CommandResult empty = runCli("eval --gt " + path("gt.tum") + " --est " + path("empty.tum"));
   EXPECT_NE(empty.status, 0);
   EXPECT_NE(empty.out.find("has no poses"), std::string::npos) << empty.out;
-  const CliResult late = runCli("eval --gt " + path("gt.tum") + " --est " + path("late.tum"));
+  const test::CommandResult late = runCli("eval --gt " + path("gt.tum") + " --est " + path("late.tum"));
   EXPECT_NE(late.status, 0);
   EXPECT_NE(late.out.find("do not overlap"), std::string::npos) << late.out;
-  const CliResult missing = runCli("eval --gt " + path("gt.tum") + " --est " + path("nonexistent.tum"));
+  const test::CommandResult missing = runCli("eval --gt " + path("gt.tum") + " --est " + path("nonexistent.tum"));
   EXPECT_NE(missing.status, 0);
 }
 

@@ -1,13 +1,12 @@
 // `lion report` end to end through the CLI: default and explicit output, and clear errors.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "common/run_command.h"
 #include "report_fixture.h"
 
 namespace lion {
@@ -24,13 +23,9 @@ struct CliResult {
 CliResult runCli(const std::string& args, const fs::path& dir) {
   CliResult r;
   const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(LION_CLI) + " " + args + " 2>" + err.string();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  r.status = pclose(pipe);
+  const test::CommandResult c = test::runCommand(std::string(LION_CLI) + " " + args + " 2>" + err.string());
+  r.status = c.status;
+  r.out = c.out;
   std::ifstream in(err);
   std::stringstream ss;
   ss << in.rdbuf();

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "common/run_command.h"
 #include "lion/core/types.h"
 
 namespace lion::test {
@@ -34,23 +35,6 @@ inline LidarScan makeScan(double stamp, int n) {
     scan.points.push_back(p);
   }
   return scan;
-}
-
-/// Runs a shell command and returns its stdout and exit status.
-struct CommandResult {
-  std::string out;
-  int status = -1;
-};
-inline CommandResult runCommand(const std::string& command) {
-  CommandResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
 }
 
 struct RosbagTopicInfo {

@@ -29,6 +29,28 @@ inline sim::Scenario loadTestScenario(const std::string& name) {
   return sim::loadScenarioFile(std::string(LION_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
 }
 
+/// Streams a simulation into a consumer with addImu / addLidar / addWheel / finish (the
+/// Estimator, the HeroRunner), applying the fault injection; collects the ground truth and
+/// counts the IMU samples sent.
+template <class Consumer>
+void streamSimulation(sim::Simulator& simulator, Consumer& consumer, const Mutator& mutate, Trajectory& gt,
+                      std::size_t& imu_sent) {
+  sim::SimMessage m;
+  while (simulator.next(m)) {
+    if (mutate && !mutate(m)) continue;
+    switch (m.kind) {
+      case sim::SimMessage::Kind::kImu:
+        consumer.addImu(m.imu);
+        ++imu_sent;
+        break;
+      case sim::SimMessage::Kind::kLidar: consumer.addLidar(m.lidar); break;
+      case sim::SimMessage::Kind::kWheel: consumer.addWheel(m.wheel); break;
+      case sim::SimMessage::Kind::kGroundTruth: gt.push_back({m.ground_truth.t, m.ground_truth.T_W_B}); break;
+    }
+  }
+  consumer.finish();
+}
+
 inline SimRun runOnSimulation(const sim::Scenario& scenario, double duration, EstimatorMethod method,
                               const std::function<void(LionConfig&)>& tweak = {}, const Mutator& mutate = {},
                               std::uint64_t seed = 1) {
@@ -48,20 +70,7 @@ inline SimRun runOnSimulation(const sim::Scenario& scenario, double duration, Es
   cb.on_health = [&](const HealthOutput& h) { run.health.push_back(h); };
   cb.on_observability = [&](const ObservabilityOutput& o) { run.observability.push_back(o); };
   Estimator estimator(config, method, cb);
-  sim::SimMessage m;
-  while (simulator.next(m)) {
-    if (mutate && !mutate(m)) continue;
-    switch (m.kind) {
-      case sim::SimMessage::Kind::kImu:
-        estimator.addImu(m.imu);
-        ++run.imu_sent;
-        break;
-      case sim::SimMessage::Kind::kLidar: estimator.addLidar(m.lidar); break;
-      case sim::SimMessage::Kind::kWheel: estimator.addWheel(m.wheel); break;
-      case sim::SimMessage::Kind::kGroundTruth: run.gt.push_back({m.ground_truth.t, m.ground_truth.T_W_B}); break;
-    }
-  }
-  estimator.finish();
+  streamSimulation(simulator, estimator, mutate, run.gt, run.imu_sent);
   run.summary = estimator.summary();
   return run;
 }

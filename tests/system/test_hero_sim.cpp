@@ -31,20 +31,7 @@ HeroSimRun runHeroOnSimulation(const sim::Scenario& scenario, double duration, c
   };
   cb.on_switch = [&](const hero::SwitchRecord& r) { run.switches.push_back(r); };
   hero::HeroRunner hero(config, cb);
-  sim::SimMessage m;
-  while (simulator.next(m)) {
-    if (mutate && !mutate(m)) continue;
-    switch (m.kind) {
-      case sim::SimMessage::Kind::kImu:
-        hero.addImu(m.imu);
-        ++run.imu_sent;
-        break;
-      case sim::SimMessage::Kind::kLidar: hero.addLidar(m.lidar); break;
-      case sim::SimMessage::Kind::kWheel: hero.addWheel(m.wheel); break;
-      case sim::SimMessage::Kind::kGroundTruth: run.gt.push_back({m.ground_truth.t, m.ground_truth.T_W_B}); break;
-    }
-  }
-  hero.finish();
+  streamSimulation(simulator, hero, mutate, run.gt, run.imu_sent);
   return run;
 }
 
