@@ -83,7 +83,7 @@ void runEstimator(const RunOptions& o, const lion::LionConfig& config, lion::Bag
   const lion::EstimatorSummary s = estimator.summary();
   std::printf("lion run (%s) on %s\n", lion::toString(method), o.bag.c_str());
   printEstimatorSummary(s, span, wall);
-  std::printf("  outputs in %s: odometry.tum keyframes.tum observability.csv extrinsics.csv health.csv\n",
+  std::printf("  outputs in %s: odometry.tum keyframes.tum observability.csv extrinsics.csv states.csv health.csv\n",
               o.out.c_str());
   if (!s.initialized) throw lion::cli::CommandFailure("the estimator never initialized (no or too little IMU data?)");
 }
@@ -139,7 +139,7 @@ void runHero(const RunOptions& o, const lion::LionConfig& config, lion::BagReade
               sup.switches().empty() ? 0 : sup.switches().size() - 1);
   for (std::size_t i = 0; i < sup.numSources(); ++i)
     std::printf("  %-5s active %.1f s\n", sup.monitor(static_cast<int>(i)).name().c_str(), sup.activeTime()[i]);
-  std::printf("  outputs in %s: odometry.tum (supervised) switches.csv keyframes.tum observability.csv extrinsics.csv "
+  std::printf("  outputs in %s: odometry.tum (supervised) switches.csv keyframes.tum observability.csv extrinsics.csv states.csv "
               "health.csv (LION)\n",
               o.out.c_str());
   if (hero.outputs() == 0) throw lion::cli::CommandFailure("the supervisor produced no output (no source initialized)");

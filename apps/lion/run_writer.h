@@ -1,6 +1,7 @@
 #pragma once
 /// Files written by `lion run`: odometry.tum (IMU rate), and for the methods with a LION
-/// estimator inside keyframes.tum, observability.csv, extrinsics.csv, health.csv; for the
+/// estimator inside keyframes.tum, observability.csv, extrinsics.csv, states.csv (velocity,
+/// biases), health.csv; for the
 /// supervisor switches.csv. Each line is written as it is emitted.
 #include <fstream>
 #include <string>
@@ -30,7 +31,7 @@ class RunWriter {
  private:
   std::ofstream open(const std::string& name, const std::string& header);
   std::string dir_;
-  std::ofstream odometry_, keyframes_, observability_, extrinsics_, health_, switches_;
+  std::ofstream odometry_, keyframes_, observability_, extrinsics_, states_, health_, switches_;
   std::size_t odometry_lines_ = 0;
 };
 

@@ -30,6 +30,7 @@ WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuC
       ekf_(imuNoiseFromConfig(imu), Vec3(0.0, 0.0, -imu.gravity), T_B_O_) {
   validateConfig(config_);
   validateConfig(imu_config_);
+  ekf_.setHeadingLocked(!config_.velocity_updates_heading);
 }
 
 HealthState WheelInertialOdometry::health() const {
@@ -208,12 +209,17 @@ void WheelInertialOdometry::applyWheel(const WheelSample& wheel, const Vec3& ome
     if (shouldLog(stats_.wheel_gated)) spdlog::warn("wio: wheel speed rejected by the innovation gate at {:.3f} s", wheel.t);
     return;
   }
-  if (config_.use_wheel_yaw_rate) {
+  // The wheel yaw rate measures the gyro bias well only at standstill (encoders at zero);
+  // while moving, skid-steer yaw slip, track scale error and slip patches are errors that
+  // last seconds, which a white-noise measurement model would pour into the bias.
+  const bool standstill = std::abs(wheel.v_forward) < config_.init_static_speed && std::abs(wheel.yaw_rate) < config_.init_static_gyro;
+  if (config_.use_wheel_yaw_rate && (standstill || config_.wheel_yaw_rate_moving)) {
     const double var_w = std::max(wheel.var_yaw_rate, config_.min_yaw_rate_sigma * config_.min_yaw_rate_sigma);
     Eigen::Matrix<double, 1, 1> r, Rm;
     r << wheel.yaw_rate - ekf_.wheelYawRate(omega);
     Rm << var_w;
-    ekf_.update<1>(r, ekf_.wheelYawRateJacobian(), Rm);
+    const WioEkf::Mat15 bias_only = ekf_.headingLockMask(false);
+    ekf_.update<1>(r, ekf_.wheelYawRateJacobian(), Rm, 0.0, nullptr, config_.velocity_updates_heading ? nullptr : &bias_only);
   }
   last_wheel_t_ = std::max(last_wheel_t_, wheel.t);
   if (!replaying_) ++stats_.wheel_used;
@@ -311,7 +317,11 @@ void WheelInertialOdometry::tryInitialize(const ImuSample& imu) {
   P.block<3, 3>(3, 3) = Mat3::Identity() * config_.init_sigma_velocity * config_.init_sigma_velocity;
   P.block<3, 3>(6, 6) = Mat3::Identity() * 1e-6;
   P.block<3, 3>(9, 9) = Mat3::Identity() * config_.init_sigma_accel_bias * config_.init_sigma_accel_bias;
-  const double sbg = static_start ? config_.init_sigma_gyro_bias : std::max(config_.init_sigma_gyro_bias, 0.02);
+  // Static: the bias is the mean of the averaged gyro, uncertain by the white noise over
+  // the averaging span (twice that, to stay conservative); init_sigma_gyro_bias caps it.
+  const double span = std::max(init_imu_.back().t - init_imu_.front().t, 1e-3);
+  const double sbg = static_start ? std::min(config_.init_sigma_gyro_bias, 2.0 * imu_config_.gyro_noise_density / std::sqrt(span))
+                                  : std::max(config_.init_sigma_gyro_bias, 0.02);
   P.block<3, 3>(12, 12) = Mat3::Identity() * sbg * sbg;
   ekf_.reset(x, P);
   t_ = imu.t;

@@ -25,6 +25,12 @@ WioEkf::Mat15 WioEkf::transition(const Vec3& acc_B, const Vec3& omega_B, double 
   F.block<3, 3>(6, 0) = -0.5 * Ra * dt * dt;
   F.block<3, 3>(6, 3) = Mat3::Identity() * dt;
   F.block<3, 3>(6, 9) = -0.5 * R * dt * dt;
+  if (heading_locked_) {
+    // The velocity measurements pin the velocity to the body axes (heading taken as known),
+    // so a heading error turns the true path: dp_true - dp = -R [v_B]x P_up dphi dt.
+    const Vec3 up_B = R.transpose() * Vec3::UnitZ();
+    F.block<3, 3>(6, 0) += -R * hat(R.transpose() * x_.v_W) * (up_B * up_B.transpose()) * dt;
+  }
   return F;
 }
 
@@ -96,10 +102,18 @@ double WioEkf::update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<
     if (applied) *applied = false;
     return mahalanobis;
   }
-  Eigen::Matrix<double, kDim, M> K = ldlt.solve(PHt.transpose()).transpose();
+  // With a gain mask, the masked directions are left out of the measurement model (the
+  // update treats them as known). Masking the optimal gain instead kept their correlation
+  // with the free states: on office-slip the lateral velocity then wandered by +-0.3 m/s
+  // under the non-holonomic constraint and ran away in a wheel-slip patch.
+  const Eigen::Matrix<double, M, kDim> H_used = gain_mask ? Eigen::Matrix<double, M, kDim>(H * (*gain_mask)) : H;
+  const MatM& R_used = Rm;
+  const MatM S_used = H_used * P_ * H_used.transpose() + R_used;
+  const Eigen::Matrix<double, M, kDim> Kt = Eigen::LDLT<MatM>(S_used).solve(Eigen::Matrix<double, M, kDim>(H_used * P_));
+  Eigen::Matrix<double, kDim, M> K = Kt.transpose();
   if (gain_mask) K = (*gain_mask) * K;
-  const Mat15 IKH = Mat15::Identity() - K * H;
-  P_ = IKH * P_ * IKH.transpose() + K * Rm * K.transpose();
+  const Mat15 IKH = Mat15::Identity() - K * H_used;
+  P_ = IKH * P_ * IKH.transpose() + K * R_used * K.transpose();
   P_ = 0.5 * (P_ + P_.transpose());
   inject(K * r);
   if (applied) *applied = true;
@@ -113,11 +127,11 @@ template double WioEkf::update<2>(const Eigen::Matrix<double, 2, 1>&, const Eige
 template double WioEkf::update<3>(const Eigen::Matrix<double, 3, 1>&, const Eigen::Matrix<double, 3, kDim>&,
                                   const Eigen::Matrix<double, 3, 3>&, double, bool*, const Mat15*);
 
-WioEkf::Mat15 WioEkf::headingLockMask() const {
+WioEkf::Mat15 WioEkf::headingLockMask(bool lock_gyro_bias) const {
   Mat15 mask = Mat15::Identity();
   const Vec3 up_B = R_W_B().transpose() * Vec3::UnitZ();  // W's z axis in B
   mask.block<3, 3>(0, 0) = Mat3::Identity() - up_B * up_B.transpose();
-  mask.block<3, 3>(12, 12).setZero();
+  if (lock_gyro_bias) mask.block<3, 3>(12, 12).setZero();
   return mask;
 }
 

@@ -50,6 +50,7 @@ TEST(Wio, CircleWithRotatedOffsetImuNoiseless) {
   // Letting the velocity measurements correct heading and gyro bias too works as well here.
   WioConfig coupled;
   coupled.velocity_updates_heading = true;
+  coupled.wheel_yaw_rate_moving = true;  // exact wheel yaw rate here
   WheelInertialOdometry wio2(coupled, ImuConfig{}, m.T_O_B.inverse());
   const RunResult r2 = testing::runWio(wio2, m, RunOptions{});
   EXPECT_LT(r2.max_position_error, 0.02);
@@ -88,6 +89,7 @@ TEST(Wio, NoisyRunsStayConsistent) {
   WioConfig cfg;
   cfg.min_speed_sigma = 0.03;
   cfg.init_sigma_gyro_bias = 0.01;
+  cfg.wheel_yaw_rate_moving = true;  // the wheel yaw rate has white noise only here (no slip)
   const int runs = 6;
   int within_3sigma = 0;
   double worst = 0.0;

@@ -121,12 +121,13 @@ TEST(WioHusky, DriftAgainstGpsStaysWithinTheMeasuredBound) {
     for (const auto& g : gps) out << g.t << ' ' << g.p.x() << ' ' << g.p.y() << ' ' << g.p.z() << '\n';
   }
   EXPECT_GT(wio.path_length, 250.0);
-  // Bounds: the measured numbers (docs/readme/wio.md) with some margin. Measured: GPS path
-  // 345 m; WIO RMSE 12.2 m (3.5 %), final 12.4 m (3.6 %); wheel-only dead reckoning RMSE
-  // 9.6 m (2.8 %), final 17.2 m (5.0 %).
-  EXPECT_LT(wio.rmse_percent, 5.0);
-  EXPECT_LT(wio.final_percent, 5.0);
-  EXPECT_LT(wio.max_error, 25.0);
+  // Bounds: the measured numbers (README, WIO section) with some margin. Measured: GPS path
+  // 345 m; WIO RMSE 6.65 m (1.9 %), final 17.9 m (5.2 %), max 18.0 m; wheel-only dead
+  // reckoning RMSE 9.6 m (2.8 %), final 17.2 m (5.0 %). (Before the heading-known lock and
+  // the standstill-only wheel yaw rate: RMSE 12.2 m, final 12.4 m, max 19.1 m.)
+  EXPECT_LT(wio.rmse_percent, 2.5);
+  EXPECT_LT(wio.final_percent, 6.0);
+  EXPECT_LT(wio.max_error, 20.0);
 }
 
 }  // namespace

@@ -54,7 +54,9 @@ class WioEkf {
   /// covariance Rm (Joseph form), then injects the correction. Returns the Mahalanobis
   /// distance r^T S^-1 r of the innovation (before the update). With gate > 0 the update is
   /// skipped when that distance exceeds gate; `applied` tells which. With gain_mask, the
-  /// gain is K = gain_mask * K_optimal (the Joseph form keeps the covariance right for it).
+  /// gain is computed from the measurement model without the masked directions (their share
+  /// of the innovation counted as noise) and masked; the Joseph form with the full H keeps
+  /// the covariance right for that suboptimal gain.
   template <int M>
   double update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<double, M, kDim>& H,
                 const Eigen::Matrix<double, M, M>& Rm, double gate = 0.0, bool* applied = nullptr,
@@ -62,7 +64,12 @@ class WioEkf {
 
   /// Gain mask that keeps an update from changing the heading (rotation about W's z) and
   /// the gyro bias: the velocity constraints then correct velocity, roll and pitch only.
-  Mat15 headingLockMask() const;
+  Mat15 headingLockMask(bool lock_gyro_bias = true) const;
+
+  /// Heading-locked mode (the velocity updates then use headingLockMask): the velocity
+  /// state is the body-pinned velocity, and the position error grows with the heading
+  /// error times the distance driven (in transition()).
+  void setHeadingLocked(bool locked) { heading_locked_ = locked; }
 
   /// Applies an error-state correction to the nominal state.
   void inject(const Vec15& dx);
@@ -79,6 +86,7 @@ class WioEkf {
   Pose T_B_O_;
   WioState x_;
   Mat15 P_ = Mat15::Identity();
+  bool heading_locked_ = false;
 };
 
 }  // namespace lion

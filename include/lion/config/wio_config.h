@@ -35,7 +35,12 @@ struct WioConfig : cfg::Section {
   /// Floors on the wheel measurement noise (the message variances are used above them).
   double min_speed_sigma = 0.02;            ///< [m/s]
   double min_yaw_rate_sigma = 0.02;         ///< [rad/s]
+  /// The wheel yaw rate corrects the gyro bias at standstill (wheel speed and yaw rate
+  /// below init_static_speed / init_static_gyro); also while moving with
+  /// wheel_yaw_rate_moving (off: skid-steer yaw slip then drags the heading, measured on
+  /// office-slip: 0.35 rad in one 8 m slip patch).
   bool use_wheel_yaw_rate = true;
+  bool wheel_yaw_rate_moving = false;
   double wheel_speed_scale = 1.0;           ///< multiplies the wheel forward speed (calibration)
   /// A wheel sample older than the filter time by more than this is dropped [s].
   double max_wheel_delay = 0.2;
@@ -67,6 +72,7 @@ struct WioConfig : cfg::Section {
     v("min_speed_sigma", min_speed_sigma, cfg::positive());
     v("min_yaw_rate_sigma", min_yaw_rate_sigma, cfg::positive());
     v("use_wheel_yaw_rate", use_wheel_yaw_rate);
+    v("wheel_yaw_rate_moving", wheel_yaw_rate_moving);
     v("wheel_speed_scale", wheel_speed_scale, cfg::range(0.5, 2.0));
     v("max_wheel_delay", max_wheel_delay, cfg::nonNegative());
     v("wheel_timeout", wheel_timeout, cfg::positive());
