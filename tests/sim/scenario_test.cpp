@@ -1,9 +1,14 @@
 // Scenario files: every shipped scenario parses and validates; lookup by name; bad keys.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "lion/sim/scenario.h"
+#include "lion/sim/world.h"
 
 namespace lion::sim {
 namespace {
@@ -26,6 +31,51 @@ TEST(Scenario, ShippedScenariosLoad) {
   // Calibration: the lidar 0.1 m along the IMU y axis.
   const Pose T = loadScenarioFile(findScenario("calibration", {kDir})).T_B_L.toPose();
   EXPECT_NEAR(T.translation().y(), 0.1, 1e-12);
+}
+
+// kappa of A_tt = sum n n^T over the mesh normals one VLP-16-like sweep (16 rings, 0.4 deg)
+// sees from 0.7 m above the floor at (x, y): geometry only, no estimator.
+double meshNormalKappa(const World& w, float x, float y) {
+  const float z = w.floorHeight(x, y, 0.5f) + 0.7f;
+  std::vector<Ray> rays;
+  for (int az = 0; az < 900; ++az)
+    for (int ring = 0; ring < 16; ++ring) {
+      const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0, a = az * 0.4 * M_PI / 180.0;
+      Ray r;
+      r.origin_W = Eigen::Vector3f(x, y, z);
+      r.dir_W = Eigen::Vector3d(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a), std::sin(el)).cast<float>();
+      rays.push_back(r);
+    }
+  std::vector<RayHit> hits;
+  w.castRays(rays, hits);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  for (const auto& h : hits)
+    if (h.hit && h.range > 0.5f) A += h.normal_W.cast<double>() * h.normal_W.cast<double>().transpose();
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A).eigenvalues();
+  return ev(2) / ev(0);
+}
+
+// The shipped arch-coal-mine world (paper's observability figure): kappa > 10 in the shaft,
+// much lower at the intersection. Mesh normals measure 90-180 in the shaft and 2-3 at the
+// intersection (the estimator, `lion run`, reads ~20 and ~4 there); 20-30 m long cross
+// arms instead of the short stubs make the intersection isotropic (mesh normals ~1.25).
+TEST(Scenario, ArchCoalMineShaftIsDegenerateIntersectionIsNot) {
+  const Scenario s = loadScenarioFile(findScenario("arch-coal-mine", {kDir}));
+  const auto w = World::build(s.world, 1);
+  double shaft_min = 1e9;
+  for (float x : {30.0f, 40.0f, 50.0f, 60.0f}) {
+    const double k = meshNormalKappa(*w, x, 0.0f);
+    std::cout << "arch-coal-mine mesh-normal kappa at x = " << x << ": " << k << "\n";
+    EXPECT_GT(k, 10.0) << "shaft x = " << x;
+    shaft_min = std::min(shaft_min, k);
+  }
+  for (float x : {78.0f, 80.0f, 82.0f}) {
+    const double k = meshNormalKappa(*w, x, 0.0f);
+    std::cout << "arch-coal-mine mesh-normal kappa at x = " << x << ": " << k << "\n";
+    EXPECT_GT(k, 1.6) << "intersection x = " << x << " (isotropic: long cross arms?)";
+    EXPECT_LT(k, 5.0) << "intersection x = " << x;
+    EXPECT_GT(shaft_min, 3.0 * k);
+  }
 }
 
 TEST(Scenario, UnknownKeysAndBadValuesAreErrors) {
