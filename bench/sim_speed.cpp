@@ -54,10 +54,15 @@ void simulate(benchmark::State& state, const std::string& scenario, const std::s
 void BM_SimulateArchCoalMineVlp16(benchmark::State& state) { simulate(state, "arch-coal-mine", "vlp16"); }
 void BM_SimulateJplCorridorVlp16(benchmark::State& state) { simulate(state, "jpl-corridor", "vlp16"); }
 void BM_SimulateArchCoalMineOs164(benchmark::State& state) { simulate(state, "arch-coal-mine", "os1-64"); }
+// Room-and-pillar mine (520k triangles), and the mine with ducts and boxes (props).
+void BM_SimulateTunnelA1Vlp16(benchmark::State& state) { simulate(state, "tunnel-a1", "vlp16"); }
+void BM_SimulateTunnelB1Vlp16(benchmark::State& state) { simulate(state, "tunnel-b1", "vlp16"); }
 
 BENCHMARK(BM_SimulateArchCoalMineVlp16)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK(BM_SimulateJplCorridorVlp16)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK(BM_SimulateArchCoalMineOs164)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+BENCHMARK(BM_SimulateTunnelA1Vlp16)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+BENCHMARK(BM_SimulateTunnelB1Vlp16)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 
 }  // namespace
 

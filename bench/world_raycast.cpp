@@ -1,8 +1,9 @@
 // Ray casting speed of the simulator's worlds: one VLP-16 sweep (16 rings x 1800 azimuths =
 // 28800 rays) in the default room-and-pillar mine, single thread. Compares the packet path
-// (World::castRays, rtcIntersect8) with one rtcIntersect1 per ray (World::castRay).
+// (World::castRays, rtcIntersect16 on AVX-512, else rtcIntersect8) with one rtcIntersect1 per ray (World::castRay).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -51,6 +52,26 @@ void BM_Vlp16SweepPackets(benchmark::State& state) {
   state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Vlp16SweepPackets)->Unit(benchmark::kMillisecond);
+
+// The same rays in blocks of N adjacent columns, ring by ring (the lidar model's order, N = 16):
+// each packet holds one ring over adjacent columns instead of the rings of one column.
+void BM_Vlp16SweepPacketsRingMajor(benchmark::State& state) {
+  const auto& w = mineWorld();
+  const auto col_major = vlp16Sweep(w);
+  const std::size_t block = static_cast<std::size_t>(state.range(0));
+  std::vector<lion::sim::Ray> rays;
+  for (std::size_t b = 0; b < 1800; b += block)
+    for (std::size_t ring = 0; ring < 16; ++ring)
+      for (std::size_t c = b; c < std::min<std::size_t>(b + block, 1800); ++c) rays.push_back(col_major[c * 16 + ring]);
+  std::vector<lion::sim::RayHit> hits;
+  for (auto _ : state) {
+    w.castRays(rays, hits);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(rays.size()));
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Vlp16SweepPacketsRingMajor)->Unit(benchmark::kMillisecond)->Arg(8)->Arg(16);
 
 void BM_Vlp16SweepSingleRays(benchmark::State& state) {
   const auto& w = mineWorld();

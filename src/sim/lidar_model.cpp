@@ -7,6 +7,7 @@
 namespace lion::sim {
 namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr std::size_t kPacket = 16;  // columns per ray block (World::castRays packets: 16 or 8 rays)
 
 /// Distance along the ray to the entry into the box, or a negative value when it misses.
 double rayBoxEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
@@ -66,8 +67,18 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
 
   // Nominal beam directions in L of every ray (the reported direction), and the rays cast
   // in M (jittered direction, from the lidar pose at the column's firing time).
-  std::vector<Eigen::Vector3f> dir_L(n_cols * n_rings);
-  std::vector<float> col_dt(n_cols);
+  // Ray i = c * n_rings + r (column c, ring r) is cast as rays_[castIndex(c, r)]: blocks of
+  // kPacket adjacent columns, ring by ring, so a packet of World::castRays holds one ring
+  // over adjacent columns: nearly parallel rays, which Embree traces 2.3x faster (8-wide)
+  // than the rings of one column (a fan over 30 deg) and 16-wide faster still.
+  auto castIndex = [n_cols, n_rings](std::size_t c, std::size_t r) {
+    const std::size_t b = c - c % kPacket, width = std::min(kPacket, n_cols - b);
+    return b * n_rings + r * width + (c - b);
+  };
+  std::vector<Eigen::Vector3f>& dir_L = dir_L_;
+  std::vector<float>& col_dt = col_dt_;
+  dir_L.resize(n_cols * n_rings);
+  col_dt.resize(n_cols);
   rays_.resize(n_cols * n_rings);
   const Mat3 R_B_L = T_B_L_.linear();
   const double jitter_half_width = noisy ? std::sqrt(3.0) * config_.beam_jitter : 0.0;
@@ -98,7 +109,7 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
         de = jitter_half_width * (2.0 * rng_.uniform() - 1.0);
       }
       const Vec3 d_L(ce * ca - da * ce * sa - de * se * ca, -ce * sa - da * ce * ca + de * se * sa, se + de * ce);
-      Ray& ray = rays_[i];
+      Ray& ray = rays_[castIndex(c, r)];
       ray.origin_W = origin;
       ray.dir_W = (R_M_L * d_L).cast<float>();
       ray.max_range = static_cast<float>(max_range_);
@@ -112,7 +123,8 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
   const Vec3 o_B = T_B_L_.translation();
   scan.points.reserve(rays_.size());
   for (std::size_t i = 0; i < rays_.size(); ++i) {
-    const RayHit& h = hits_[i];
+    const std::size_t j = castIndex(i / n_rings, i % n_rings);
+    const RayHit& h = hits_[j];
     if (!h.hit) continue;
     const double u_drop = noisy ? rng_.uniform() : 0.0;
     const double n_range = noisy ? rng_.normal() : 0.0;
@@ -127,7 +139,7 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
         if (entry >= 0.0 && entry < range) continue;
       }
     }
-    const double cos_inc = std::clamp(static_cast<double>(-h.normal_W.dot(rays_[i].dir_W)), 0.0, 1.0);
+    const double cos_inc = std::clamp(static_cast<double>(-h.normal_W.dot(rays_[j].dir_W)), 0.0, 1.0);
     const double refl = reflectivity(h.material);
     const double detect = max_range_ * std::sqrt(std::min(1.0, refl * cos_inc / config_.detection_reflectivity));
     double p_keep = range <= 0.85 * detect ? 1.0 : range >= detect ? 0.0 : (detect - range) / (0.15 * detect);

@@ -50,6 +50,7 @@ struct World::Impl {
   std::size_t num_shell = 0;  ///< triangles [0, num_shell) are the shell (walls, floor, roof); the rest are props
   Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();
   std::atomic<std::int64_t> embree_bytes{0};
+  bool native16 = false;  ///< Embree traces 16-wide packets natively (AVX-512)
 
   /// Unit normal of triangle prim by its winding ((v1 - v0) x (v2 - v0)).
   Eigen::Vector3f orientedNormal(unsigned prim) const;
@@ -99,6 +100,7 @@ std::unique_ptr<World> World::fromMeshWithProps(TriangleMesh mesh, std::size_t n
   if (!im.device) throw std::runtime_error("embree: cannot create a device");
   rtcSetDeviceErrorFunction(im.device, embreeError, nullptr);
   rtcSetDeviceMemoryMonitorFunction(im.device, memoryMonitor, &im.embree_bytes);
+  im.native16 = rtcGetDeviceProperty(im.device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
   im.scene = rtcNewScene(im.device);
   rtcSetSceneFlags(im.scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
   rtcSetSceneBuildQuality(im.scene, RTC_BUILD_QUALITY_HIGH);
@@ -239,14 +241,18 @@ std::size_t World::memoryBytes() const {
   return mesh_bytes + static_cast<std::size_t>(std::max<std::int64_t>(0, impl_->embree_bytes.load()));
 }
 
-void World::castRays(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const {
-  // Packets of 8 rays (rtcIntersect8, AVX2 width; 16-wide measured no faster); invalid rays are masked out.
-  constexpr int kW = 8;
-  hits.assign(rays.size(), RayHit{});
+namespace {
+
+void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit8* rh) { rtcIntersect8(valid, scene, ctx, rh); }
+void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16* rh) { rtcIntersect16(valid, scene, ctx, rh); }
+
+/// Casts rays in packets of kW (RTCRayHitW: RTCRayHit8 or RTCRayHit16); invalid rays are masked out.
+template <int kW, class RTCRayHitW, class MakeHit>
+void castPackets(RTCScene scene, const std::vector<Ray>& rays, std::vector<RayHit>& hits, const MakeHit& make_hit) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  alignas(64) RTCRayHit8 rh;
+  alignas(64) RTCRayHitW rh;
   alignas(64) int valid[kW];
   for (std::size_t base = 0; base < rays.size(); base += kW) {
     const int n = static_cast<int>(std::min<std::size_t>(kW, rays.size() - base));
@@ -275,12 +281,29 @@ void World::castRays(const std::vector<Ray>& rays, std::vector<RayHit>& hits) co
       rh.ray.dir_z[k] = r.dir_W.z();
       rh.ray.tfar[k] = r.max_range;
     }
-    rtcIntersect8(valid, impl_->scene, &ctx, &rh);
+    intersectPacket(valid, scene, &ctx, &rh);
     for (int k = 0; k < n; ++k) {
       if (valid[k] == 0 || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      hits[base + static_cast<std::size_t>(k)] = impl_->makeHit(rays[base + static_cast<std::size_t>(k)], rh.ray.tfar[k], rh.hit.primID[k],
-                                                                Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
+      const std::size_t i = base + static_cast<std::size_t>(k);
+      hits[i] = make_hit(rays[i], rh.ray.tfar[k], rh.hit.primID[k], Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
     }
+  }
+}
+
+}  // namespace
+
+void World::castRays(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const {
+  // Packets of 16 rays (rtcIntersect16) where Embree runs them natively (AVX-512), else 8
+  // (AVX2). Coherent packets (nearly parallel rays, as the lidar model orders them: one ring
+  // over adjacent columns) trace 1.3x faster 16-wide than 8-wide on AVX-512; packets that
+  // fan out (the rings of one column) trace slower 16-wide.
+  hits.assign(rays.size(), RayHit{});
+  const Impl& im = *impl_;
+  auto make_hit = [&im](const Ray& r, float t, unsigned prim, const Eigen::Vector3f& Ng) { return im.makeHit(r, t, prim, Ng); };
+  if (im.native16) {
+    castPackets<16, RTCRayHit16>(im.scene, rays, hits, make_hit);
+  } else {
+    castPackets<8, RTCRayHit8>(im.scene, rays, hits, make_hit);
   }
 }
 

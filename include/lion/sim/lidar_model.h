@@ -100,8 +100,10 @@ class LidarModel {
   double t_ref_ = 0.0, phase_ = 0.0, r0_ = 0.0, rev_rate_ = 10.0, max_range_ = 100.0;
   long long sweep_ = 1;
   std::size_t rays_cast_ = 0;
-  std::vector<Ray> rays_;
+  std::vector<Ray> rays_;            ///< reused per sweep (no allocations in the steady state)
   std::vector<RayHit> hits_;
+  std::vector<Eigen::Vector3f> dir_L_;
+  std::vector<float> col_dt_;
 };
 
 }  // namespace lion::sim
