@@ -28,7 +28,7 @@ RunWriter::RunWriter(const std::string& dir, bool estimator_files) : dir_(dir) {
                         "t,kappa,lambda_min,lambda_mid,lambda_max,"
                         "e_min_x,e_min_y,e_min_z,e_mid_x,e_mid_y,e_mid_z,e_max_x,e_max_y,e_max_z,kappa_schur,degenerate");
   extrinsics_ = open("extrinsics.csv", "t,tx,ty,tz,qx,qy,qz,qw");
-  states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used");
+  states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used,standstill");
   health_ = open("health.csv",
                  "t,state,imu_rate,lidar_rate,wheel_rate,imu_max_gap,lidar_max_gap,imu_dropped,lidar_dropped,"
                  "scans,scans_without_lidar,kappa,frontend_ms,backend_ms,reason");
@@ -57,8 +57,8 @@ void RunWriter::keyframe(const KeyframeOutput& k) {
   extrinsics_ << buf << '\n';
   const Vec3& ba = k.bias.acc;
   const Vec3& bg = k.bias.gyro;
-  std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d", k.t, k.v_W.x(), k.v_W.y(),
-                k.v_W.z(), ba.x(), ba.y(), ba.z(), bg.x(), bg.y(), bg.z(), k.lidar_used ? 1 : 0);
+  std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d", k.t, k.v_W.x(), k.v_W.y(),
+                k.v_W.z(), ba.x(), ba.y(), ba.z(), bg.x(), bg.y(), bg.z(), k.lidar_used ? 1 : 0, k.standstill ? 1 : 0);
   states_ << buf << '\n';
 }
 

@@ -106,7 +106,7 @@ void Estimator::addLidar(const LidarScan& scan) {
 void Estimator::addWheel(const WheelSample& w) {
   Impl& d = *impl_;
   const InputVerdict v = d.wheel_guard.check(w.t, isFinite(w));
-  if (v == InputVerdict::kAccept && d.config.odometry.wheel_factor) {
+  if (v == InputVerdict::kAccept && (d.config.odometry.wheel_factor || d.config.odometry.zero_velocity_update)) {
     d.wheel.push_back(w);
     while (d.wheel.size() > 2 && d.wheel.front().t < w.t - 2.0) d.wheel.pop_front();
   }

@@ -35,7 +35,7 @@ struct Estimator::Impl {
   };
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
-  std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (odometry.wheel_factor)
+  std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (wheel factor, zero-velocity update)
 
   // ---- initialization
   bool initialized = false;
@@ -77,6 +77,8 @@ struct Estimator::Impl {
   void processScanToScan(const LidarScan& scan, double t_end);
   /// The wheel velocity at t for the wheel factor (nullopt: disabled or no samples near t).
   std::optional<WheelVelocityMeasurement> wheelVelocityAt(double t) const;
+  /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
+  bool standstillWithin(double a, double b) const;
   // estimator_output.cpp
   void emitImuOutput(const ImuSample& s);
   /// Propagates the output from `base` (at base.t) through the IMU already buffered.

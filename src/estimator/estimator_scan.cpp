@@ -156,10 +156,40 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
       preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L), grid_shift);
   const Pose guess = (last_kf.state.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
   std::optional<LidarMeasurement> lidar;
+  const std::optional<WheelVelocityMeasurement> velocity = wheelVelocityAt(t_end);
   std::string reject_reason;
   ObservabilityOutput obs;
   obs.t = t_end;
-  if (prev_cloud && !prev_cloud->empty() && pp.cloud && !pp.cloud->empty()) {
+  const bool standstill = config.odometry.zero_velocity_update && standstillWithin(prev_kf_time, t_end);
+  if (standstill) {
+    // Zero-velocity update: the scene did not move relative to the robot; no scan matching.
+    const OdometryConfig& o = config.odometry;
+    LidarMeasurement m;
+    m.information.setZero();
+    // (Pre-multiplied by the scale the smoother divides every lidar information by.)
+    const double k = config.smoother.lidar_covariance_scale;
+    m.information.topLeftCorner<3, 3>() = k * Mat3::Identity() / (o.zupt_sigma_rotation * o.zupt_sigma_rotation);
+    m.information.bottomRightCorner<3, 3>() = k * Mat3::Identity() / (o.zupt_sigma_translation * o.zupt_sigma_translation);
+    lidar = m;
+    // No zero-velocity factor on top: the IMU factor over a zero-motion interval already
+    // pins the velocity, and a hard v = 0 at the newest keyframe against lidar factors that
+    // had drifted moved the whole window by 0.8 m in z through the marginalization prior's
+    // position-velocity correlation (measured on office-slip at the far-end stop).
+    ++summary.scans_standstill;
+  }
+  if (pp.cloud && !pp.cloud->empty() && standstill) {
+    ObservabilityConfig oc = config.observability;
+    const ObservabilityResult o = computeObservability(*pp.cloud, oc);
+    oc.metric = (oc.metric == "paper") ? "schur" : "paper";
+    const ObservabilityResult o2 = computeObservability(*pp.cloud, oc);
+    obs.kappa = o.kappa;
+    obs.eigenvalues = o.eigenvalues;
+    obs.eigenvectors = o.eigenvectors;
+    obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
+    obs.degenerate = o.degenerate;
+  } else if (standstill) {
+    // Empty scan while standing: the zero-motion factor needs no points.
+  } else if (prev_cloud && !prev_cloud->empty() && pp.cloud && !pp.cloud->empty()) {
     const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
     const Vec6 dev = boxMinus(guess, r.T_target_source);
     const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(pp.cloud->size());
@@ -173,7 +203,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     } else {
       LidarMeasurement m;
       m.T_Lprev_Lcurr = r.T_target_source;
-      m.information = 0.5 * (r.H + r.H.transpose()) / config.smoother.lidar_covariance_scale;
+      m.information = 0.5 * (r.H + r.H.transpose());  // the smoother applies smoother.lidar_covariance_scale
       if (config.odometry.degeneracy_aware) {
         const DegeneracyResult dr =
             removeDegenerateInformation(m.information, config.odometry.degeneracy_ratio, config.odometry.degenerate_weight);
@@ -201,7 +231,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
 
   // Back-end.
   const auto t_back = Clock::now();
-  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, wheelVelocityAt(t_end));
+  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, velocity);
   const double backend_ms = msSince(t_back);
   frontend_ms_sum += frontend_ms;
   backend_ms_sum += backend_ms;
@@ -223,7 +253,8 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     T_B_L = res.T_B_L;
     if (res.covariance_valid) last_kf_cov = res.covariance;
   }
-  prev_cloud = pp.cloud;
+  if (pp.cloud && !pp.cloud->empty()) prev_cloud = pp.cloud;
+  else if (!standstill) prev_cloud = pp.cloud;
   prev_kf_time = t_end;
   imu.dropBefore(t_end - 0.5);
   restartOutput(last_kf.state, last_kf.bias, last_kf_cov);
@@ -256,7 +287,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   if (callbacks.on_health) callbacks.on_health(health);
   if (callbacks.on_observability) callbacks.on_observability(obs);
   if (callbacks.on_keyframe) {
-    callbacks.on_keyframe({t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, lidar.has_value()});
+    callbacks.on_keyframe({t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, lidar.has_value(), standstill});
   }
 }
 
@@ -363,6 +394,37 @@ std::optional<WheelVelocityMeasurement> Estimator::Impl::wheelVelocityAt(double 
   return makeWheelVelocity(config.wio.wheel_speed_scale * sum / static_cast<double>(n),
                            config.wio.T_B_wheel.toPose().linear(), o.wheel_speed_sigma, o.wheel_lateral_sigma,
                            o.wheel_vertical_sigma);
+}
+
+bool Estimator::Impl::standstillWithin(double a, double b) const {
+  const OdometryConfig& o = config.odometry;
+  if (last_kf.state.v_W.norm() > o.zupt_max_speed) return false;
+  // IMU: every sample of the interval close to the interval's mean.
+  Vec3 w_mean = Vec3::Zero(), a_mean = Vec3::Zero();
+  std::size_t n = 0;
+  for (const ImuSample& s : imu.samples()) {
+    if (s.t < a || s.t > b) continue;
+    w_mean += s.omega_B;
+    a_mean += s.acc_B;
+    ++n;
+  }
+  if (n < 3) return false;
+  w_mean /= static_cast<double>(n);
+  a_mean /= static_cast<double>(n);
+  for (const ImuSample& s : imu.samples()) {
+    if (s.t < a || s.t > b) continue;
+    if ((s.omega_B - w_mean).norm() > o.zupt_max_gyro_deviation) return false;
+    if ((s.acc_B - a_mean).norm() > o.zupt_max_accel_deviation) return false;
+  }
+  // Wheels, when they cover the interval: all at rest.
+  std::size_t nw = 0;
+  for (const WheelSample& w : wheel) {
+    if (w.t < a - 0.05 || w.t > b + 0.05) continue;
+    if (std::abs(w.v_forward) > o.zupt_max_wheel_speed || std::abs(w.yaw_rate) > o.zupt_max_wheel_yaw_rate) return false;
+    ++nw;
+  }
+  if (nw == 0 && o.zupt_require_wheels) return false;
+  return true;
 }
 
 }  // namespace lion

@@ -69,10 +69,12 @@ struct SmootherConfig : cfg::Section {
   int max_iterations = 10;              ///< Ceres iterations per scan
   int num_threads = 1;
   /// Multiplies the GICP-Hessian covariance. The Hessian treats every point's error as
-  /// independent, which over-states the information about tenfold (measured: with 1 the
-  /// online extrinsic drifts 1 m off in tunnel-a1, LION drifts 10.6 % in its first 60 s;
-  /// with 10: 2.4 %, extrinsic within 7 cm).
-  double lidar_covariance_scale = 10.0;
+  /// independent, which over-states the information (measured: with 1 the online
+  /// extrinsic drifts 1 m off in tunnel-a1, LION drifts 10.6 % in its first 60 s; with 100:
+  /// 2.4 %, extrinsic within 7 cm). Until session 3 the estimator divided by this scale and
+  /// the smoother divided again: the configured 10 acted as 100, which is what was
+  /// measured; the default is now the 100 that was in effect.
+  double lidar_covariance_scale = 100.0;
   /// true: states leaving the window are marginalized into a prior (Schur complement);
   /// false: they are dropped and the oldest remaining pose is held fixed (a baseline).
   bool marginalize = true;

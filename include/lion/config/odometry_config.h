@@ -38,6 +38,24 @@ struct OdometryConfig : cfg::Section {
   double wheel_vertical_sigma = 0.05;  ///< [m/s]
   double wheel_window = 0.05;          ///< half-width of the averaging window [s]
 
+  /// Zero-velocity update (beyond the paper): a keyframe interval in which the robot
+  /// stands still gets a zero-motion lidar factor (identity relative pose, zupt_sigma_*)
+  /// instead of GICP, so scan matching cannot drift while the robot waits and the IMU
+  /// factor pins the gyro bias. Standstill: the previous keyframe
+  /// slower than zupt_max_speed, every IMU sample of the interval within
+  /// zupt_max_gyro_deviation / zupt_max_accel_deviation of the interval's mean, and, when
+  /// wheel data covers the interval, every wheel sample below zupt_max_wheel_speed and
+  /// zupt_max_wheel_yaw_rate (zupt_require_wheels: no decision without wheel data).
+  bool zero_velocity_update = true;
+  double zupt_max_speed = 0.1;              ///< [m/s]
+  double zupt_max_gyro_deviation = 0.03;    ///< [rad/s]
+  double zupt_max_accel_deviation = 0.3;    ///< [m/s^2]
+  double zupt_max_wheel_speed = 0.01;       ///< [m/s]
+  double zupt_max_wheel_yaw_rate = 0.01;    ///< [rad/s]
+  bool zupt_require_wheels = false;
+  double zupt_sigma_translation = 0.002;    ///< [m] per keyframe interval
+  double zupt_sigma_rotation = 2e-4;        ///< [rad] per keyframe interval
+
   template <class V>
   void visit(V& v) {
     v("min_inlier_ratio", min_inlier_ratio, cfg::range(0.0, 1.0));
@@ -54,6 +72,15 @@ struct OdometryConfig : cfg::Section {
     v("wheel_lateral_sigma", wheel_lateral_sigma, cfg::positive());
     v("wheel_vertical_sigma", wheel_vertical_sigma, cfg::positive());
     v("wheel_window", wheel_window, cfg::positive());
+    v("zero_velocity_update", zero_velocity_update);
+    v("zupt_max_speed", zupt_max_speed, cfg::positive());
+    v("zupt_max_gyro_deviation", zupt_max_gyro_deviation, cfg::positive());
+    v("zupt_max_accel_deviation", zupt_max_accel_deviation, cfg::positive());
+    v("zupt_max_wheel_speed", zupt_max_wheel_speed, cfg::positive());
+    v("zupt_max_wheel_yaw_rate", zupt_max_wheel_yaw_rate, cfg::positive());
+    v("zupt_require_wheels", zupt_require_wheels);
+    v("zupt_sigma_translation", zupt_sigma_translation, cfg::positive());
+    v("zupt_sigma_rotation", zupt_sigma_rotation, cfg::positive());
   }
 };
 

@@ -17,6 +17,7 @@ struct KeyframeOutput {
   ImuBias bias;
   Pose T_B_L = Pose::Identity();        ///< current extrinsic estimate
   bool lidar_used = false;              ///< a lidar factor was added for this keyframe
+  bool standstill = false;              ///< zero-velocity update instead of scan matching (odometry.zero_velocity_update)
 };
 
 /// Observability of one scan (paper: kappa(A_tt)).
