@@ -72,6 +72,19 @@ bool imuGapWithin(const ImuBuffer& imu, double a, double b, double gap) {
   return false;
 }
 
+/// Observability of a preprocessed scan (its own frame), both variants: the configured
+/// metric in kappa / eigen*, the Schur complement in kappa_schur.
+void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, ObservabilityOutput& obs) {
+  const ObservabilityResult o = computeObservability(cloud, oc);
+  oc.metric = (oc.metric == "paper") ? "schur" : "paper";
+  const ObservabilityResult o2 = computeObservability(cloud, oc);
+  obs.kappa = o.kappa;
+  obs.eigenvalues = o.eigenvalues;
+  obs.eigenvectors = o.eigenvectors;
+  obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
+  obs.degenerate = o.degenerate;
+}
+
 LidarMotion motionFromTrack(const PoseTrack& track, double t_end, const Pose& T_B_L) {
   const Pose T_W_Lend_inv = (track.at(t_end) * T_B_L).inverse();
   return [track, T_W_Lend_inv, T_B_L](double t) { return T_W_Lend_inv * track.at(t) * T_B_L; };
@@ -178,15 +191,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     ++summary.scans_standstill;
   }
   if (pp.cloud && !pp.cloud->empty() && standstill) {
-    ObservabilityConfig oc = config.observability;
-    const ObservabilityResult o = computeObservability(*pp.cloud, oc);
-    oc.metric = (oc.metric == "paper") ? "schur" : "paper";
-    const ObservabilityResult o2 = computeObservability(*pp.cloud, oc);
-    obs.kappa = o.kappa;
-    obs.eigenvalues = o.eigenvalues;
-    obs.eigenvectors = o.eigenvectors;
-    obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
-    obs.degenerate = o.degenerate;
+    fillObservability(*pp.cloud, config.observability, obs);
   } else if (standstill) {
     // Empty scan while standing: the zero-motion factor needs no points.
   } else if (prev_cloud && !prev_cloud->empty() && pp.cloud && !pp.cloud->empty()) {
@@ -214,16 +219,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
       }
       lidar = m;
     }
-    // Observability of the aligned scan (its own frame), both variants.
-    ObservabilityConfig oc = config.observability;
-    const ObservabilityResult o = computeObservability(*pp.cloud, oc);
-    oc.metric = (oc.metric == "paper") ? "schur" : "paper";
-    const ObservabilityResult o2 = computeObservability(*pp.cloud, oc);
-    obs.kappa = o.kappa;
-    obs.eigenvalues = o.eigenvalues;
-    obs.eigenvectors = o.eigenvectors;
-    obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
-    obs.degenerate = o.degenerate;
+    fillObservability(*pp.cloud, config.observability, obs);
   } else {
     reject_reason = "empty scan after preprocessing";
   }
