@@ -169,7 +169,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
       preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L), grid_shift);
   const Pose guess = (last_kf.state.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
   std::optional<LidarMeasurement> lidar;
-  const std::optional<WheelVelocityMeasurement> velocity = wheelVelocityAt(t_end);
+  std::optional<WheelVelocityMeasurement> velocity = wheelVelocityAt(t_end);
   std::string reject_reason;
   ObservabilityOutput obs;
   obs.t = t_end;
@@ -227,6 +227,10 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
 
   // Back-end.
   const auto t_back = Clock::now();
+  // The wheel factor only where the scan leaves a direction unobserved (kappa above
+  // observability.kappa_threshold), with odometry.wheel_factor_only_degenerate.
+  if (velocity && config.odometry.wheel_factor_only_degenerate && !obs.degenerate) velocity.reset();
+  if (velocity && !standstill) ++summary.wheel_factors;
   const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, velocity);
   const double backend_ms = msSince(t_back);
   frontend_ms_sum += frontend_ms;

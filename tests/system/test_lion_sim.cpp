@@ -203,24 +203,42 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
   EXPECT_LT((est - truth).norm(), 0.04);
 }
 
-// Beyond the paper: the wheel factor with the degeneracy-aware lidar factor (off by
-// default) against plain LION in the shaft.
-TEST(LionSim, WheelAndDegeneracyAwareFusionBeatPlainLionInTheShaft) {
+// Beyond the paper (both off by default): the wheel factor with the degeneracy-aware lidar
+// factor, and the wheel factor on degenerate scans only, against plain LION in the shaft.
+TEST(LionSim, WheelFusionVariantsBeatPlainLionInTheShaft) {
   const sim::Scenario& m = mine();
+  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
+  // Wheel factor with the degeneracy-aware lidar factor.
   const SimRun fused = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
     c.odometry.wheel_factor = true;
     c.odometry.degeneracy_aware = true;
   });
-  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
-  const EvalResult ef = evaluateRun(fused.gt, fused.odometry);
+  // Wheel factor only where the scan is degenerate (odometry.wheel_factor_only_degenerate).
+  const SimRun gated = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
+    c.odometry.wheel_factor = true;
+    c.odometry.wheel_factor_only_degenerate = true;
+  });
   const EvalResult ep = evaluateRun(plain.gt, plain.odometry);
-  std::printf("40 s shaft: fused t(%%) %.2f final %.3f m (%zu degenerate scans) | plain t(%%) %.2f final %.3f m\n",
-              ef.paper.t_percent, ef.paper.final_position_error, fused.summary.scans_degenerate, ep.paper.t_percent,
-              ep.paper.final_position_error);
-  EXPECT_GT(fused.summary.scans_degenerate, 0u);
+  const EvalResult ef = evaluateRun(fused.gt, fused.odometry);
+  const EvalResult eg = evaluateRun(gated.gt, gated.odometry);
+  std::size_t degenerate = 0;
+  for (const ObservabilityOutput& o : gated.observability) degenerate += o.degenerate ? 1 : 0;
+  std::printf("40 s shaft: plain t(%%) %.2f final %.3f m | fused %.2f %.3f m (%zu degenerate scans) | gated %.2f %.3f m "
+              "(wheel factor on %zu of %zu keyframes, %zu degenerate scans)\n",
+              ep.paper.t_percent, ep.paper.final_position_error, ef.paper.t_percent, ef.paper.final_position_error,
+              fused.summary.scans_degenerate, eg.paper.t_percent, eg.paper.final_position_error,
+              gated.summary.wheel_factors, gated.summary.keyframes, degenerate);
   EXPECT_EQ(plain.summary.scans_degenerate, 0u);
+  EXPECT_EQ(plain.summary.wheel_factors, 0u);
+  EXPECT_GT(fused.summary.scans_degenerate, 0u);
   EXPECT_LT(ef.paper.final_position_error, ep.paper.final_position_error);
   EXPECT_LT(ef.paper.t_percent, 3.0);
+  // Gated: exactly the degenerate scans that are not standstill keyframes get the factor.
+  EXPECT_GT(gated.summary.wheel_factors, 0u);
+  EXPECT_LT(gated.summary.wheel_factors, gated.summary.keyframes);
+  EXPECT_LE(gated.summary.wheel_factors, degenerate);
+  EXPECT_GE(gated.summary.wheel_factors + gated.summary.scans_standstill, degenerate);
+  EXPECT_LT(eg.paper.final_position_error, ep.paper.final_position_error);
 }
 
 }  // namespace

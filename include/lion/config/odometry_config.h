@@ -33,6 +33,8 @@ struct OdometryConfig : cfg::Section {
   /// speed averaged over wheel_window around the keyframe time; zero lateral and vertical
   /// speed), wheel frame wio.T_B_wheel (lion/backend/wheel_factor.h).
   bool wheel_factor = false;
+  /// Only on keyframes whose scan is degenerate (kappa above observability.kappa_threshold).
+  bool wheel_factor_only_degenerate = false;
   double wheel_speed_sigma = 0.05;     ///< [m/s]
   double wheel_lateral_sigma = 0.05;   ///< [m/s]
   double wheel_vertical_sigma = 0.05;  ///< [m/s]
@@ -68,6 +70,7 @@ struct OdometryConfig : cfg::Section {
     v("degeneracy_ratio", degeneracy_ratio, cfg::atLeast(1.0));
     v("degenerate_weight", degenerate_weight, cfg::range(0.0, 1.0));
     v("wheel_factor", wheel_factor);
+    v("wheel_factor_only_degenerate", wheel_factor_only_degenerate);
     v("wheel_speed_sigma", wheel_speed_sigma, cfg::positive());
     v("wheel_lateral_sigma", wheel_lateral_sigma, cfg::positive());
     v("wheel_vertical_sigma", wheel_vertical_sigma, cfg::positive());
