@@ -40,9 +40,8 @@ std::vector<lion::sim::Ray> vlp16Sweep(const lion::sim::World& w) {
   return rays;
 }
 
-void BM_Vlp16SweepPackets(benchmark::State& state) {
-  const auto& w = mineWorld();
-  const auto rays = vlp16Sweep(w);
+/// Times World::castRays on one ray set (packets), counting rays per second.
+void timeCastRays(benchmark::State& state, const lion::sim::World& w, const std::vector<lion::sim::Ray>& rays) {
   std::vector<lion::sim::RayHit> hits;
   for (auto _ : state) {
     w.castRays(rays, hits);
@@ -50,6 +49,12 @@ void BM_Vlp16SweepPackets(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(rays.size()));
   state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Vlp16SweepPackets(benchmark::State& state) {
+  const auto& w = mineWorld();
+  const auto rays = vlp16Sweep(w);
+  timeCastRays(state, w, rays);
 }
 BENCHMARK(BM_Vlp16SweepPackets)->Unit(benchmark::kMillisecond);
 
@@ -63,13 +68,7 @@ void BM_Vlp16SweepPacketsRingMajor(benchmark::State& state) {
   for (std::size_t b = 0; b < 1800; b += block)
     for (std::size_t ring = 0; ring < 16; ++ring)
       for (std::size_t c = b; c < std::min<std::size_t>(b + block, 1800); ++c) rays.push_back(col_major[c * 16 + ring]);
-  std::vector<lion::sim::RayHit> hits;
-  for (auto _ : state) {
-    w.castRays(rays, hits);
-    benchmark::DoNotOptimize(hits.data());
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(rays.size()));
-  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
+  timeCastRays(state, w, rays);
 }
 BENCHMARK(BM_Vlp16SweepPacketsRingMajor)->Unit(benchmark::kMillisecond)->Arg(8)->Arg(16);
 

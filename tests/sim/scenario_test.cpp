@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/mesh_normal_kappa.h"
 #include "lion/sim/scenario.h"
 #include "lion/sim/world.h"
 
@@ -33,27 +34,7 @@ TEST(Scenario, ShippedScenariosLoad) {
   EXPECT_NEAR(T.translation().y(), 0.1, 1e-12);
 }
 
-// kappa of A_tt = sum n n^T over the mesh normals one VLP-16-like sweep (16 rings, 0.4 deg)
-// sees from 0.7 m above the floor at (x, y): geometry only, no estimator.
-double meshNormalKappa(const World& w, float x, float y) {
-  const float z = w.floorHeight(x, y, 0.5f) + 0.7f;
-  std::vector<Ray> rays;
-  for (int az = 0; az < 900; ++az)
-    for (int ring = 0; ring < 16; ++ring) {
-      const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0, a = az * 0.4 * M_PI / 180.0;
-      Ray r;
-      r.origin_W = Eigen::Vector3f(x, y, z);
-      r.dir_W = Eigen::Vector3d(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a), std::sin(el)).cast<float>();
-      rays.push_back(r);
-    }
-  std::vector<RayHit> hits;
-  w.castRays(rays, hits);
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  for (const auto& h : hits)
-    if (h.hit && h.range > 0.5f) A += h.normal_W.cast<double>() * h.normal_W.cast<double>().transpose();
-  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A).eigenvalues();
-  return ev(2) / ev(0);
-}
+using lion::test::meshNormalKappa;
 
 // The shipped arch-coal-mine world (paper's observability figure): kappa > 10 in the shaft,
 // much lower at the intersection. Mesh normals measure 90-180 in the shaft and 2-3 at the

@@ -5,30 +5,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/mesh_normal_kappa.h"
 #include "world_test_helpers.h"
 
 namespace lion::sim {
 namespace {
 
-double sweepKappa(const World& w, float x, float y) {
-  const float z = w.floorHeight(x, y, 0.5f) + 0.7f;
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  std::vector<Ray> rays;
-  for (int az = 0; az < 900; ++az)
-    for (int ring = 0; ring < 16; ++ring) {
-      const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0, a = az * 0.4 * M_PI / 180.0;
-      Ray r;
-      r.origin_W = Eigen::Vector3f(x, y, z);
-      r.dir_W = Eigen::Vector3d(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a), std::sin(el)).cast<float>();
-      rays.push_back(r);
-    }
-  std::vector<RayHit> hits;
-  w.castRays(rays, hits);
-  for (const auto& h : hits)
-    if (h.hit && h.range > 0.5f) A += h.normal_W.cast<double>() * h.normal_W.cast<double>().transpose();
-  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A).eigenvalues();
-  return ev(2) / ev(0);
-}
+double sweepKappa(const World& w, float x, float y) { return lion::test::meshNormalKappa(w, x, y); }
 
 TEST(WorldObservability, ArchCoalMineShaftIsDegenerateIntersectionIsNot) {
   const auto w = World::build(test::specFromYaml(R"(
