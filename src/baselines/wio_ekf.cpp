@@ -107,13 +107,12 @@ double WioEkf::update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<
   // with the free states: on office-slip the lateral velocity then wandered by +-0.3 m/s
   // under the non-holonomic constraint and ran away in a wheel-slip patch.
   const Eigen::Matrix<double, M, kDim> H_used = gain_mask ? Eigen::Matrix<double, M, kDim>(H * (*gain_mask)) : H;
-  const MatM& R_used = Rm;
-  const MatM S_used = H_used * P_ * H_used.transpose() + R_used;
+  const MatM S_used = H_used * P_ * H_used.transpose() + Rm;
   const Eigen::Matrix<double, M, kDim> Kt = Eigen::LDLT<MatM>(S_used).solve(Eigen::Matrix<double, M, kDim>(H_used * P_));
   Eigen::Matrix<double, kDim, M> K = Kt.transpose();
   if (gain_mask) K = (*gain_mask) * K;
   const Mat15 IKH = Mat15::Identity() - K * H_used;
-  P_ = IKH * P_ * IKH.transpose() + K * R_used * K.transpose();
+  P_ = IKH * P_ * IKH.transpose() + K * Rm * K.transpose();
   P_ = 0.5 * (P_ + P_.transpose());
   inject(K * r);
   if (applied) *applied = true;

@@ -77,7 +77,7 @@ bool imuGapWithin(const ImuBuffer& imu, double a, double b, double gap) {
 void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, ObservabilityOutput& obs) {
   const ObservabilityResult o = computeObservability(cloud, oc);
   oc.metric = (oc.metric == "paper") ? "schur" : "paper";
-  const ObservabilityResult o2 = computeObservability(cloud, oc);
+  const ObservabilityResult o2 = observabilityFromInformation(o.A, o.num_points, oc);  // same A, other metric
   obs.kappa = o.kappa;
   obs.eigenvalues = o.eigenvalues;
   obs.eigenvectors = o.eigenvectors;
@@ -169,13 +169,15 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
       preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L), grid_shift);
   const Pose guess = (last_kf.state.T_W_B * T_B_L).inverse() * (predicted.T_W_B * T_B_L);
   std::optional<LidarMeasurement> lidar;
-  std::optional<WheelVelocityMeasurement> velocity = wheelVelocityAt(t_end);
   std::string reject_reason;
   ObservabilityOutput obs;
   obs.t = t_end;
   const bool standstill = config.odometry.zero_velocity_update && standstillWithin(prev_kf_time, t_end);
+  const bool have_scan = pp.cloud && !pp.cloud->empty();
+  const bool have_prev = prev_cloud && !prev_cloud->empty();
   if (standstill) {
-    // Zero-velocity update: the scene did not move relative to the robot; no scan matching.
+    // Zero-velocity update: the scene did not move relative to the robot; no scan matching
+    // (an empty scan does not matter then).
     const OdometryConfig& o = config.odometry;
     LidarMeasurement m;
     m.information.setZero();
@@ -189,12 +191,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     // had drifted moved the whole window by 0.8 m in z through the marginalization prior's
     // position-velocity correlation (measured on office-slip at the far-end stop).
     ++summary.scans_standstill;
-  }
-  if (pp.cloud && !pp.cloud->empty() && standstill) {
-    fillObservability(*pp.cloud, config.observability, obs);
-  } else if (standstill) {
-    // Empty scan while standing: the zero-motion factor needs no points.
-  } else if (prev_cloud && !prev_cloud->empty() && pp.cloud && !pp.cloud->empty()) {
+  } else if (have_scan && have_prev) {
     const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
     const Vec6 dev = boxMinus(guess, r.T_target_source);
     const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(pp.cloud->size());
@@ -219,18 +216,20 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
       }
       lidar = m;
     }
-    fillObservability(*pp.cloud, config.observability, obs);
   } else {
     reject_reason = "empty scan after preprocessing";
   }
+  if (have_scan && (standstill || have_prev)) fillObservability(*pp.cloud, config.observability, obs);
   const double frontend_ms = msSince(t_start);
+
+  // The wheel factor only where the scan leaves a direction unobserved (kappa above
+  // observability.kappa_threshold), with odometry.wheel_factor_only_degenerate.
+  std::optional<WheelVelocityMeasurement> velocity = wheelVelocityAt(t_end);
+  if (velocity && config.odometry.wheel_factor_only_degenerate && !obs.degenerate) velocity.reset();
+  if (velocity) ++summary.wheel_factors;
 
   // Back-end.
   const auto t_back = Clock::now();
-  // The wheel factor only where the scan leaves a direction unobserved (kappa above
-  // observability.kappa_threshold), with odometry.wheel_factor_only_degenerate.
-  if (velocity && config.odometry.wheel_factor_only_degenerate && !obs.degenerate) velocity.reset();
-  if (velocity && !standstill) ++summary.wheel_factors;
   const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, velocity);
   const double backend_ms = msSince(t_back);
   frontend_ms_sum += frontend_ms;
@@ -253,8 +252,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     T_B_L = res.T_B_L;
     if (res.covariance_valid) last_kf_cov = res.covariance;
   }
-  if (pp.cloud && !pp.cloud->empty()) prev_cloud = pp.cloud;
-  else if (!standstill) prev_cloud = pp.cloud;
+  if (have_scan || !standstill) prev_cloud = pp.cloud;  // standing still, an empty scan keeps the last target
   prev_kf_time = t_end;
   imu.dropBefore(t_end - 0.5);
   restartOutput(last_kf.state, last_kf.bias, last_kf_cov);

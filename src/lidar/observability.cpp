@@ -23,6 +23,14 @@ ObservabilityResult computeObservability(const std::vector<Vec3>& points, const 
     ++out.num_points;
   }
   out.A = out.A.selfadjointView<Eigen::Lower>();
+  return observabilityFromInformation(out.A, out.num_points, config);
+}
+
+ObservabilityResult observabilityFromInformation(const Mat6& A, std::size_t num_points, const ObservabilityConfig& config) {
+  ObservabilityResult out;
+  out.A = A;
+  out.num_points = num_points;
+  out.schur = config.metric == "schur";
   const Mat3 A_rr = out.A.topLeftCorner<3, 3>();
   const Mat3 A_rt = out.A.topRightCorner<3, 3>();
   const Mat3 A_tt = out.A.bottomRightCorner<3, 3>();

@@ -233,7 +233,7 @@ TEST(LionSim, WheelFusionVariantsBeatPlainLionInTheShaft) {
   EXPECT_GT(fused.summary.scans_degenerate, 0u);
   EXPECT_LT(ef.paper.final_position_error, ep.paper.final_position_error);
   EXPECT_LT(ef.paper.t_percent, 3.0);
-  // Gated: exactly the degenerate scans that are not standstill keyframes get the factor.
+  // Gated: only degenerate scans get the factor (all of them, given wheel data near their time).
   EXPECT_GT(gated.summary.wheel_factors, 0u);
   EXPECT_LT(gated.summary.wheel_factors, gated.summary.keyframes);
   EXPECT_LE(gated.summary.wheel_factors, degenerate);

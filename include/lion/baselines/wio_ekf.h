@@ -54,9 +54,9 @@ class WioEkf {
   /// covariance Rm (Joseph form), then injects the correction. Returns the Mahalanobis
   /// distance r^T S^-1 r of the innovation (before the update). With gate > 0 the update is
   /// skipped when that distance exceeds gate; `applied` tells which. With gain_mask, the
-  /// gain is computed from the measurement model without the masked directions (their share
-  /// of the innovation counted as noise) and masked; the Joseph form with the full H keeps
-  /// the covariance right for that suboptimal gain.
+  /// masked directions are left out of the measurement model (H * gain_mask: the update
+  /// treats them as known) and out of the gain (gain_mask * K); the gate still uses the
+  /// full H.
   template <int M>
   double update(const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<double, M, kDim>& H,
                 const Eigen::Matrix<double, M, M>& Rm, double gate = 0.0, bool* applied = nullptr,

@@ -31,6 +31,10 @@ struct ObservabilityResult {
 ObservabilityResult computeObservability(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
                                          const ObservabilityConfig& config);
 
+/// The metric of an information matrix A already summed (e.g. to evaluate both metrics of
+/// one scan without a second pass over its points).
+ObservabilityResult observabilityFromInformation(const Mat6& A, std::size_t num_points, const ObservabilityConfig& config);
+
 /// Same from a preprocessed (aligned) scan: its points and its GICP-covariance normals.
 ObservabilityResult computeObservability(const PreprocessedCloud& cloud, const ObservabilityConfig& config);
 
