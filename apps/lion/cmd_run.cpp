@@ -59,6 +59,10 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
   std::printf("  data: %.1f s, %zu IMU samples, %zu scans\n", span, s.imu_samples, s.scans);
   std::printf("  keyframes: %zu (%zu without a lidar factor, %zu standing still), odometry outputs: %zu\n", s.keyframes,
               s.scans_without_lidar_factor, s.scans_standstill, s.odometry_outputs);
+  if (s.wheel_factors > 0 || s.wheel_factors_gated > 0) {
+    std::printf("  wheel factors: %zu (%zu skipped: wheels disagree with the IMU)\n", s.wheel_factors,
+                s.wheel_factors_gated);
+  }
   std::printf("  time: %.2f s wall (%.1fx real time); front-end %.2f ms/scan, back-end %.2f ms/scan\n", wall,
               wall > 0 ? span / wall : 0.0, s.mean_frontend_ms, s.mean_backend_ms);
   std::printf("  final health: %s%s\n", lion::toString(s.final_state),

@@ -36,6 +36,12 @@ struct Estimator::Impl {
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
   std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (wheel factor, zero-velocity update)
+  std::optional<double> wheel_gated_since;  ///< first keyframe of the current run of gated wheel factors
+  struct WheelGateReference {
+    double v_wheel = 0.0;                ///< wheel speed of the last keyframe with a wheel factor [m/s]
+    double v_estimated = 0.0;            ///< its smoothed forward speed [m/s]
+  };
+  std::optional<WheelGateReference> wheel_ref;  ///< odometry.wheel_gate_speed
 
   // ---- initialization
   bool initialized = false;
@@ -75,8 +81,11 @@ struct Estimator::Impl {
   void processReadyScans(bool flush);
   void processScan(const LidarScan& scan, bool after_gap);
   void processScanToScan(const LidarScan& scan, double t_end);
-  /// The wheel velocity at t for the wheel factor (nullopt: disabled or no samples near t).
-  std::optional<WheelVelocityMeasurement> wheelVelocityAt(double t) const;
+  /// The mean wheel forward speed over [a, b] times wio.wheel_speed_scale (nullopt: wheel
+  /// factor disabled or no samples in the interval).
+  std::optional<double> wheelSpeedOver(double a, double b) const;
+  /// Forward speed of the wheel frame (wio.T_B_wheel) for a state [m/s].
+  double forwardSpeed(const NavState& x) const;
   /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
   bool standstillWithin(double a, double b) const;
   // estimator_output.cpp

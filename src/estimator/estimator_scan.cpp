@@ -149,7 +149,8 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   // inflated there, so a made-up acceleration cannot pin a wrong velocity (which the lidar
   // could not correct along a shaft).
   ImuNoise noise = imu_noise;
-  if (imuGapWithin(imu, prev_kf_time, t_end, imu_guard.gapThreshold())) {
+  const bool imu_gap = imuGapWithin(imu, prev_kf_time, t_end, imu_guard.gapThreshold());
+  if (imu_gap) {
     constexpr double kGapNoiseInflation = 30.0;
     noise.accel_noise_density *= kGapNoiseInflation;
     noise.gyro_noise_density *= kGapNoiseInflation;
@@ -222,11 +223,41 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   if (have_scan && (standstill || have_prev)) fillObservability(*pp.cloud, config.observability, obs);
   const double frontend_ms = msSince(t_start);
 
-  // The wheel factor only where the scan leaves a direction unobserved (kappa above
-  // observability.kappa_threshold), with odometry.wheel_factor_only_degenerate.
-  std::optional<WheelVelocityMeasurement> velocity = wheelVelocityAt(t_end);
-  if (velocity && config.odometry.wheel_factor_only_degenerate && !obs.degenerate) velocity.reset();
-  if (velocity) ++summary.wheel_factors;
+  // Wheel factor: the wheel speed; only where the scan leaves a
+  // direction unobserved (kappa above observability.kappa_threshold) with
+  // odometry.wheel_factor_only_degenerate; not while the wheels disagree with the IMU.
+  const OdometryConfig& oc = config.odometry;
+  const std::optional<double> wheel_speed = wheelSpeedOver(t_end - oc.wheel_window, t_end + oc.wheel_window);
+  std::optional<WheelVelocityMeasurement> velocity;
+  if (wheel_speed && (!oc.wheel_factor_only_degenerate || obs.degenerate)) {
+    const double v = *wheel_speed;
+    // The change of the wheel speed since the last keyframe whose wheel factor was used,
+    // against the change of the forward speed the IMU integrated since then: a slip patch
+    // makes the wheels jump (and stay off) while the IMU feels no acceleration. Relative,
+    // so an estimate whose velocity drifted (e.g. after an IMU gap) still takes the wheels.
+    // Not across an IMU gap (no prediction to test against), and not for longer than
+    // wheel_gate_max_duration in a row.
+    const double innovation =
+        wheel_ref ? (v - wheel_ref->v_wheel) - (forwardSpeed(predicted) - wheel_ref->v_estimated) : 0.0;
+    const bool disagree = oc.wheel_gate_speed > 0.0 && !imu_gap && std::abs(innovation) > oc.wheel_gate_speed;
+    if (!disagree) wheel_gated_since.reset();
+    if (disagree && !wheel_gated_since) wheel_gated_since = t_end;
+    if (disagree && t_end - *wheel_gated_since <= oc.wheel_gate_max_duration) {
+      ++summary.wheel_factors_gated;
+      spdlog::debug("wheel factor at t={:.3f} skipped: wheel speed changed {:.3f} m/s more than the IMU's", t_end,
+                    innovation);
+    } else {
+      if (disagree) {
+        spdlog::warn("wheels disagree with the IMU for {:.1f} s ({:.3f} m/s): wheel factor used again",
+                     t_end - *wheel_gated_since, innovation);
+        wheel_gated_since.reset();
+      }
+      velocity = makeWheelVelocity(v, config.wio.T_B_wheel.toPose().linear(), oc.wheel_speed_sigma,
+                                   oc.wheel_lateral_sigma, oc.wheel_vertical_sigma);
+      ++summary.wheel_factors;
+    }
+  }
+  obs.wheel_aided = velocity.has_value();
 
   // Back-end.
   const auto t_back = Clock::now();
@@ -251,6 +282,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     last_kf = res.latest;
     T_B_L = res.T_B_L;
     if (res.covariance_valid) last_kf_cov = res.covariance;
+    if (velocity) wheel_ref = WheelGateReference{*wheel_speed, forwardSpeed(last_kf.state)};
   }
   if (have_scan || !standstill) prev_cloud = pp.cloud;  // standing still, an empty scan keeps the last target
   prev_kf_time = t_end;
@@ -376,22 +408,23 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
   updateHealth(t_end, used || first ? "" : "GICP rejected: constant-velocity/IMU guess used", out.health);
 }
 
-std::optional<WheelVelocityMeasurement> Estimator::Impl::wheelVelocityAt(double t) const {
+std::optional<double> Estimator::Impl::wheelSpeedOver(double a, double b) const {
   if (!config.odometry.wheel_factor) return std::nullopt;
-  const double half = config.odometry.wheel_window;
   double sum = 0.0;
   std::size_t n = 0;
   for (const WheelSample& w : wheel) {
-    if (std::abs(w.t - t) <= half) {
+    if (w.t >= a && w.t <= b) {
       sum += w.v_forward;
       ++n;
     }
   }
   if (n == 0) return std::nullopt;
-  const OdometryConfig& o = config.odometry;
-  return makeWheelVelocity(config.wio.wheel_speed_scale * sum / static_cast<double>(n),
-                           config.wio.T_B_wheel.toPose().linear(), o.wheel_speed_sigma, o.wheel_lateral_sigma,
-                           o.wheel_vertical_sigma);
+  return config.wio.wheel_speed_scale * sum / static_cast<double>(n);
+}
+
+double Estimator::Impl::forwardSpeed(const NavState& x) const {
+  const Vec3 v_B = x.T_W_B.linear().transpose() * x.v_W;
+  return (config.wio.T_B_wheel.toPose().linear().transpose() * v_B).x();
 }
 
 bool Estimator::Impl::standstillWithin(double a, double b) const {

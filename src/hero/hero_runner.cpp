@@ -33,7 +33,7 @@ HeroRunner::HeroRunner(const LionConfig& config, HeroCallbacks callbacks)
       forward(lion_, o);
     };
     ecb.on_observability = [this](const ObservabilityOutput& o) {
-      supervisor_.monitor(lion_).kappa(o.t, o.kappa);
+      supervisor_.monitor(lion_).kappa(o.t, o.kappa, config_.hero.trust_wheel_aided_lion && o.wheel_aided);
       if (cb_.lion.on_observability) cb_.lion.on_observability(o);
     };
     lion_estimator_ = std::make_unique<Estimator>(config_, EstimatorMethod::kLion, ecb);

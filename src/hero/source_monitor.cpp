@@ -52,11 +52,13 @@ void SourceMonitor::inputFailure(SourceInput kind, double t, const std::string& 
   input_failure_[static_cast<int>(kind)] = what + buf;
 }
 
-void SourceMonitor::kappa(double /*t*/, double value) {
+void SourceMonitor::kappa(double /*t*/, double value, bool aided) {
   if (!tests_.uses_kappa) return;
   last_kappa_ = value;
   // A non-finite kappa (a scan without usable normals) counts as degenerate.
-  if (!(value == value) || value > tests_.kappa_high) {
+  if (aided) {
+    degenerate_ = false;
+  } else if (!(value == value) || value > tests_.kappa_high) {
     degenerate_ = true;
   } else if (value < tests_.kappa_low) {
     degenerate_ = false;

@@ -249,5 +249,16 @@ TEST(SourceMonitor, TestsFromConfig) {
   EXPECT_TRUE(m.degenerate()) << "a non-finite kappa counts as degenerate";
 }
 
+TEST(SourceMonitor, WheelAidedScansAreNotDegenerate) {
+  SourceMonitor m("lion", sourceTestsFromConfig("lion", HeroConfig{}));
+  m.kappa(1.0, 25.0, /*aided=*/true);
+  EXPECT_FALSE(m.degenerate()) << "the wheel factor observes the direction the scene does not";
+  EXPECT_DOUBLE_EQ(m.lastKappa(), 25.0);
+  m.kappa(1.1, 25.0);
+  EXPECT_TRUE(m.degenerate());
+  m.kappa(1.2, 8.0, /*aided=*/true);  // between the thresholds, aided: healthy at once
+  EXPECT_FALSE(m.degenerate());
+}
+
 }  // namespace
 }  // namespace lion::hero

@@ -119,14 +119,15 @@ TEST(LionSim, RecoversFromBadInput) {
   const EvalResult e = evaluateRun(run.gt, run.odometry);
   std::printf("with faults: t(%%) %.2f, R(rad) %.4f, final error %.3f m\n", e.paper.t_percent, e.paper.R_rad,
               e.paper.final_position_error);
-  // Attitude stays gravity-aligned through every fault. Translation: without faults this
-  // 30 s is 0.9 %; the 0.5 s IMU gap in the shaft (kappa ~20) leaves the velocity along the
-  // axis to the lidar, which barely observes it, and what follows is chaotic (measured on
-  // the 16 m-tile world: 12.7 %; 0.5 % without the IMU gap, 4.4 % without the lidar gap;
-  // 4-46 % for IMU-gap noise inflations 1-100, or without the zero-velocity update).
-  // A regression bound, not an accuracy claim:
+  // Attitude stays gravity-aligned through every fault. Translation: the 0.5 s IMU gap in
+  // the shaft (kappa ~20) leaves the velocity along the axis to the lidar, which barely
+  // observes it, and to the wheel factor. Measured with the wheel factor (default): 3.04 %,
+  // final 0.97 m; lidar-inertial (no wheel factor): 12.7 %, chaotic (0.5 % without the IMU
+  // gap, 4.4 % without the lidar gap). A wheel gate on the absolute speed against the IMU
+  // prediction (instead of the change since the last wheel factor) locked the wheels out
+  // after the gap: 18 %.
   EXPECT_LT(e.paper.R_rad, 0.02);
-  EXPECT_LT(e.paper.t_percent, 20.0);
+  EXPECT_LT(e.paper.t_percent, 6.0);
 }
 
 TEST(LionSim, DropsOutOfOrderAndDuplicateImu) {
@@ -194,51 +195,67 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
   std::printf("extrinsic after %.1f s: (%.4f, %.4f, %.4f), error %.4f m (y %.4f m)\n",
               run.keyframe_outputs.back().t - run.keyframe_outputs.front().t, est.x(), est.y(), est.z(),
               (est - truth).norm(), std::abs(est.y() - truth.y()));
-  // Measured 2026-12-13 (27 s run, ~23 s of motion): (0.0005, 0.0882, 0.0135), y 11.8 mm
-  // off, 17.9 mm in all (without the zero-velocity update: (-0.0036, 0.0913, 0.0110), 8.7 /
-  // 14.5 mm); z (the lever arm along gravity, excited only by the floor's gentle roll and
-  // pitch) is the slowest to converge. The 1 cm is not met.
+  // Measured 2026-12-13 (27 s run, ~23 s of motion), with the wheel factor (default):
+  // (0.0039, 0.0957, 0.0199), y 4.3 mm off, 20.8 mm in all; lidar-inertial: (0.0005,
+  // 0.0882, 0.0135), 11.8 / 17.9 mm. z (the lever arm along gravity, excited only by the
+  // floor's gentle roll and pitch) is the worst: on a longer run it settles 4-5 cm off, and
+  // 7 cm with a noiseless lidar (a bias, not noise). The 1 cm is not met.
   EXPECT_LT(std::abs(est.y() - truth.y()), 0.015);
   EXPECT_LT(std::abs(est.x() - truth.x()), 0.01);
   EXPECT_LT((est - truth).norm(), 0.04);
 }
 
-// Beyond the paper (both off by default): the wheel factor with the degeneracy-aware lidar
-// factor, and the wheel factor on degenerate scans only, against plain LION in the shaft.
-TEST(LionSim, WheelFusionVariantsBeatPlainLionInTheShaft) {
+// Beyond the paper: the wheel factor (on by default, odometry.wheel_factor) against the
+// paper's lidar-inertial LION in the shaft, where scan matching slips along the axis; and
+// the variant with the wheel factor on degenerate scans only.
+TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
   const sim::Scenario& m = mine();
-  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
-  // Wheel factor with the degeneracy-aware lidar factor.
-  const SimRun fused = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
-    c.odometry.wheel_factor = true;
-    c.odometry.degeneracy_aware = true;
-  });
-  // Wheel factor only where the scan is degenerate (odometry.wheel_factor_only_degenerate).
+  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
+  const SimRun wheel = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
   const SimRun gated = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
-    c.odometry.wheel_factor = true;
     c.odometry.wheel_factor_only_degenerate = true;
   });
   const EvalResult ep = evaluateRun(plain.gt, plain.odometry);
-  const EvalResult ef = evaluateRun(fused.gt, fused.odometry);
+  const EvalResult ew = evaluateRun(wheel.gt, wheel.odometry);
   const EvalResult eg = evaluateRun(gated.gt, gated.odometry);
   std::size_t degenerate = 0;
   for (const ObservabilityOutput& o : gated.observability) degenerate += o.degenerate ? 1 : 0;
-  std::printf("40 s shaft: plain t(%%) %.2f final %.3f m | fused %.2f %.3f m (%zu degenerate scans) | gated %.2f %.3f m "
-              "(wheel factor on %zu of %zu keyframes, %zu degenerate scans)\n",
-              ep.paper.t_percent, ep.paper.final_position_error, ef.paper.t_percent, ef.paper.final_position_error,
-              fused.summary.scans_degenerate, eg.paper.t_percent, eg.paper.final_position_error,
-              gated.summary.wheel_factors, gated.summary.keyframes, degenerate);
-  EXPECT_EQ(plain.summary.scans_degenerate, 0u);
+  std::printf("40 s shaft: lidar-inertial t(%%) %.2f final %.3f m | wheel factor %.2f %.3f m (%zu of %zu keyframes) | "
+              "gated %.2f %.3f m (wheel factor on %zu keyframes, %zu degenerate scans)\n",
+              ep.paper.t_percent, ep.paper.final_position_error, ew.paper.t_percent, ew.paper.final_position_error,
+              wheel.summary.wheel_factors, wheel.summary.keyframes, eg.paper.t_percent, eg.paper.final_position_error,
+              gated.summary.wheel_factors, degenerate);
   EXPECT_EQ(plain.summary.wheel_factors, 0u);
-  EXPECT_GT(fused.summary.scans_degenerate, 0u);
-  EXPECT_LT(ef.paper.final_position_error, ep.paper.final_position_error);
-  EXPECT_LT(ef.paper.t_percent, 3.0);
+  EXPECT_GT(wheel.summary.wheel_factors + wheel.summary.scans_standstill + wheel.summary.wheel_factors_gated + 10,
+            wheel.summary.keyframes);
+  EXPECT_LT(ew.paper.final_position_error, ep.paper.final_position_error);
+  EXPECT_LT(ew.paper.t_percent, 3.0);
   // Gated: only degenerate scans get the factor (all of them, given wheel data near their time).
   EXPECT_GT(gated.summary.wheel_factors, 0u);
   EXPECT_LT(gated.summary.wheel_factors, gated.summary.keyframes);
   EXPECT_LE(gated.summary.wheel_factors, degenerate);
-  EXPECT_GE(gated.summary.wheel_factors + gated.summary.scans_standstill, degenerate);
+  EXPECT_GE(gated.summary.wheel_factors + gated.summary.wheel_factors_gated + gated.summary.scans_standstill, degenerate);
   EXPECT_LT(eg.paper.final_position_error, ep.paper.final_position_error);
+}
+
+// Wheels that suddenly read 60 % fast for 8 s in the shaft (an injected slip patch): the
+// wheel factor is skipped while the wheels disagree with the IMU prediction by more than
+// odometry.wheel_gate_speed, and the slip does not reach the estimate.
+TEST(LionSim, WheelGateSkipsASlipPatch) {
+  const sim::Scenario& m = mine();
+  const Mutator slip = [](sim::SimMessage& msg) {
+    if (msg.kind == sim::SimMessage::Kind::kWheel && msg.wheel.t > 115.0 && msg.wheel.t < 123.0) msg.wheel.v_forward *= 1.6;
+    return true;
+  };
+  const SimRun gated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, {}, slip);
+  const SimRun ungated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_gate_speed = 0.0; }, slip);
+  const EvalResult eg = evaluateRun(gated.gt, gated.odometry);
+  const EvalResult eu = evaluateRun(ungated.gt, ungated.odometry);
+  std::printf("injected slip: gate 0.2 m/s final %.3f m (%zu wheel factors skipped) | no gate %.3f m\n",
+              eg.paper.final_position_error, gated.summary.wheel_factors_gated, eu.paper.final_position_error);
+  EXPECT_GE(gated.summary.wheel_factors_gated, 60u);  // most of the 80 keyframes of the patch
+  EXPECT_EQ(ungated.summary.wheel_factors_gated, 0u);
+  EXPECT_LT(eg.paper.final_position_error, 0.5 * eu.paper.final_position_error);
 }
 
 }  // namespace
@@ -278,9 +295,14 @@ TEST(LionSim, ZeroVelocityUpdateHoldsThePoseDuringAStop) {
   s.route.stops = {1.0, 15.0};  // 15 s at x = 6 m
   const double duration = 32.0;
   s.duration = duration;  // the route is planned over the scenario's duration
-  const SimRun on = runOnSimulation(s, duration, EstimatorMethod::kLion);
-  const SimRun off =
-      runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.zero_velocity_update = false; });
+  // Lidar-inertial (no wheel factor): the zero-velocity update against scan matching alone.
+  // (With the default wheel factor the wheels' zero speed also holds the stop: measured
+  // without the update 2.4 cm, 1.22 mrad.)
+  const SimRun on = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
+  const SimRun off = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) {
+    c.odometry.zero_velocity_update = false;
+    c.odometry.wheel_factor = false;
+  });
   ASSERT_FALSE(on.gt.empty());
   // The stop: the longest ground-truth interval at rest after the start.
   double stop_begin = 0.0, stop_end = 0.0, begin = -1.0;

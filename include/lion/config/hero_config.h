@@ -34,6 +34,9 @@ struct HeroConfig : cfg::Section {
   /// below kappa_low (the metric is observability.metric).
   double kappa_high = 10.0;
   double kappa_low = 7.0;
+  /// A scan above kappa_high on which LION had a wheel factor (odometry.wheel_factor) does
+  /// not make LION degenerate: the wheels observe the direction the scene does not.
+  bool trust_wheel_aided_lion = true;
   /// How the output continues on a switch: "yaw_only" composes the new source's relative
   /// motion with a heading and position offset (both sources are gravity-aligned, so roll
   /// and pitch come from the new source); "full" composes with the full SE(3) offset.
@@ -52,6 +55,7 @@ struct HeroConfig : cfg::Section {
     v("min_scan_points", min_scan_points, cfg::range(0, 10000000));
     v("kappa_high", kappa_high, cfg::atLeast(1.0));
     v("kappa_low", kappa_low, cfg::atLeast(1.0));
+    v("trust_wheel_aided_lion", trust_wheel_aided_lion);
     v("continuity", continuity, cfg::oneOf({"yaw_only", "full"}));
   }
   std::string validate() const {

@@ -20,8 +20,8 @@ struct OdometryConfig : cfg::Section {
   /// Speeds above this are treated as divergence: the smoother is re-initialized [m/s].
   double max_speed = 20.0;
 
-  /// Beyond the paper (issue 6 §5), off by default: better in the shaft and on two of the
-  /// four tunnel runs, worse on the others and in the office (README, "Lidar slip").
+  /// Beyond the paper (issue 6 §5), off by default: worse in the shaft and on the tunnel
+  /// runs than the wheel factor alone (README, "Lidar slip").
   /// Degeneracy-aware lidar factor: translation directions
   /// of the GICP information with lambda_max / lambda > degeneracy_ratio (rotation
   /// eliminated) keep only degenerate_weight of their information (0: removed), so the
@@ -29,16 +29,25 @@ struct OdometryConfig : cfg::Section {
   bool degeneracy_aware = false;
   double degeneracy_ratio = 10.0;
   double degenerate_weight = 0.0;
-  /// Wheel factor: each keyframe gets the body velocity measured by the wheels (forward
-  /// speed averaged over wheel_window around the keyframe time; zero lateral and vertical
-  /// speed), wheel frame wio.T_B_wheel (lion/backend/wheel_factor.h).
-  bool wheel_factor = false;
+  /// Wheel factor (beyond the paper, on by default; no effect without wheel messages):
+  /// each keyframe gets the body velocity measured by the wheels (forward speed averaged
+  /// over wheel_window around the keyframe time; zero lateral and vertical speed), wheel
+  /// frame wio.T_B_wheel (lion/backend/wheel_factor.h). The loose forward sigma lets the
+  /// lidar and IMU lead where they observe the motion and the wheels fill in where the
+  /// scene does not (README, "Lidar slip": measured against 0.05 and 0.2-1.0 m/s).
+  bool wheel_factor = true;
   /// Only on keyframes whose scan is degenerate (kappa above observability.kappa_threshold).
   bool wheel_factor_only_degenerate = false;
-  double wheel_speed_sigma = 0.05;     ///< [m/s]
+  double wheel_speed_sigma = 0.4;      ///< [m/s]
   double wheel_lateral_sigma = 0.05;   ///< [m/s]
   double wheel_vertical_sigma = 0.05;  ///< [m/s]
   double wheel_window = 0.05;          ///< half-width of the averaging window [s]
+  /// A keyframe's wheel factor is skipped when the wheel speed changed by more than this
+  /// beyond the change of forward speed the IMU measured, both since the last keyframe with
+  /// a wheel factor (wheels slipping; 0: never) [m/s]; not across an IMU gap, and for at
+  /// most wheel_gate_max_duration in a row.
+  double wheel_gate_speed = 0.2;
+  double wheel_gate_max_duration = 10.0;  ///< [s]
 
   /// Zero-velocity update (beyond the paper): a keyframe interval in which the robot
   /// stands still gets a zero-motion lidar factor (identity relative pose, zupt_sigma_*)
@@ -75,6 +84,8 @@ struct OdometryConfig : cfg::Section {
     v("wheel_lateral_sigma", wheel_lateral_sigma, cfg::positive());
     v("wheel_vertical_sigma", wheel_vertical_sigma, cfg::positive());
     v("wheel_window", wheel_window, cfg::positive());
+    v("wheel_gate_speed", wheel_gate_speed, cfg::nonNegative());
+    v("wheel_gate_max_duration", wheel_gate_max_duration, cfg::positive());
     v("zero_velocity_update", zero_velocity_update);
     v("zupt_max_speed", zupt_max_speed, cfg::positive());
     v("zupt_max_gyro_deviation", zupt_max_gyro_deviation, cfg::positive());

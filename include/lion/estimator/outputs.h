@@ -28,6 +28,7 @@ struct ObservabilityOutput {
   Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Identity();  ///< columns, in the lidar frame
   double kappa_schur = 0.0;             ///< the Schur-complement variant, for comparison
   bool degenerate = false;              ///< kappa above the configured threshold
+  bool wheel_aided = false;             ///< the keyframe got a wheel factor (odometry.wheel_factor)
 };
 
 /// Input and estimator health, emitted once per processed scan and on state changes.

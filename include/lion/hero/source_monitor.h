@@ -46,8 +46,10 @@ class SourceMonitor {
   /// An input failed at t (NaN, saturation, empty scan): the source fails until the next
   /// valid input of that kind.
   void inputFailure(SourceInput kind, double t, const std::string& what);
-  /// kappa(A_tt) of a scan at t (hysteresis between kappa_low and kappa_high).
-  void kappa(double t, double value);
+  /// kappa(A_tt) of a scan at t (hysteresis between kappa_low and kappa_high). aided: the
+  /// source constrained the scan's degenerate direction otherwise (LION's wheel factor), so
+  /// the scan never counts as degenerate.
+  void kappa(double t, double value, bool aided = false);
 
   /// Runs every test at time t.
   SourceVerdict evaluate(double t) const;
