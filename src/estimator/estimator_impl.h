@@ -36,12 +36,15 @@ struct Estimator::Impl {
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
   std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (wheel factor, zero-velocity update)
-  std::optional<double> wheel_gated_since;  ///< first keyframe of the current run of gated wheel factors
+  /// The slip gate's reference (odometry.wheel_gate_speed): the last keyframe with a wheel
+  /// factor and the forward-speed change the IMU integrated since (IMU prediction minus the
+  /// smoothed state it started from, summed over the keyframe intervals).
   struct WheelGateReference {
-    double v_wheel = 0.0;                ///< wheel speed of the last keyframe with a wheel factor [m/s]
-    double v_estimated = 0.0;            ///< its smoothed forward speed [m/s]
+    double t = 0.0;                      ///< [s]
+    double v_wheel = 0.0;                ///< its wheel speed [m/s]
+    double imu_dv = 0.0;                 ///< [m/s]
   };
-  std::optional<WheelGateReference> wheel_ref;  ///< odometry.wheel_gate_speed
+  std::optional<WheelGateReference> wheel_ref;
 
   // ---- initialization
   bool initialized = false;
@@ -86,6 +89,9 @@ struct Estimator::Impl {
   std::optional<double> wheelSpeedOver(double a, double b) const;
   /// Forward speed of the wheel frame (wio.T_B_wheel) for a state [m/s].
   double forwardSpeed(const NavState& x) const;
+  /// The slip gate (odometry.wheel_gate_speed): false when the wheel speed at t changed,
+  /// since the reference, by more than the gate beyond the IMU-integrated change.
+  bool wheelGateAccepts(double t, double v_wheel, bool imu_gap) const;
   /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
   bool standstillWithin(double a, double b) const;
   // estimator_output.cpp

@@ -133,6 +133,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     x0.t = t_end;
     PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
     smoother->initialize(x0, init_bias);
+    wheel_ref.reset();
     last_kf = smoother->latest();
     prev_cloud = pp.cloud;
     prev_kf_time = t_end;
@@ -227,34 +228,17 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   // direction unobserved (kappa above observability.kappa_threshold) with
   // odometry.wheel_factor_only_degenerate; not while the wheels disagree with the IMU.
   const OdometryConfig& oc = config.odometry;
+  if (wheel_ref) wheel_ref->imu_dv += forwardSpeed(predicted) - forwardSpeed(last_kf.state);
   const std::optional<double> wheel_speed = wheelSpeedOver(t_end - oc.wheel_window, t_end + oc.wheel_window);
   std::optional<WheelVelocityMeasurement> velocity;
   if (wheel_speed && (!oc.wheel_factor_only_degenerate || obs.degenerate)) {
-    const double v = *wheel_speed;
-    // The change of the wheel speed since the last keyframe whose wheel factor was used,
-    // against the change of the forward speed the IMU integrated since then: a slip patch
-    // makes the wheels jump (and stay off) while the IMU feels no acceleration. Relative,
-    // so an estimate whose velocity drifted (e.g. after an IMU gap) still takes the wheels.
-    // Not across an IMU gap (no prediction to test against), and not for longer than
-    // wheel_gate_max_duration in a row.
-    const double innovation =
-        wheel_ref ? (v - wheel_ref->v_wheel) - (forwardSpeed(predicted) - wheel_ref->v_estimated) : 0.0;
-    const bool disagree = oc.wheel_gate_speed > 0.0 && !imu_gap && std::abs(innovation) > oc.wheel_gate_speed;
-    if (!disagree) wheel_gated_since.reset();
-    if (disagree && !wheel_gated_since) wheel_gated_since = t_end;
-    if (disagree && t_end - *wheel_gated_since <= oc.wheel_gate_max_duration) {
-      ++summary.wheel_factors_gated;
-      spdlog::debug("wheel factor at t={:.3f} skipped: wheel speed changed {:.3f} m/s more than the IMU's", t_end,
-                    innovation);
-    } else {
-      if (disagree) {
-        spdlog::warn("wheels disagree with the IMU for {:.1f} s ({:.3f} m/s): wheel factor used again",
-                     t_end - *wheel_gated_since, innovation);
-        wheel_gated_since.reset();
-      }
-      velocity = makeWheelVelocity(v, config.wio.T_B_wheel.toPose().linear(), oc.wheel_speed_sigma,
+    if (wheelGateAccepts(t_end, *wheel_speed, imu_gap)) {
+      velocity = makeWheelVelocity(*wheel_speed, config.wio.T_B_wheel.toPose().linear(), oc.wheel_speed_sigma,
                                    oc.wheel_lateral_sigma, oc.wheel_vertical_sigma);
       ++summary.wheel_factors;
+    } else {
+      ++summary.wheel_factors_gated;
+      obs.wheel_slip = true;
     }
   }
   obs.wheel_aided = velocity.has_value();
@@ -276,13 +260,14 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     x.t = t_end;
     if (x.v_W.norm() > config.odometry.max_speed) x.v_W.setZero();
     smoother->initialize(x, last_kf.bias);
+    wheel_ref.reset();
     last_kf = smoother->latest();
     updateHealth(t_end, "smoother re-initialized", HealthState::kError);
   } else {
     last_kf = res.latest;
     T_B_L = res.T_B_L;
     if (res.covariance_valid) last_kf_cov = res.covariance;
-    if (velocity) wheel_ref = WheelGateReference{*wheel_speed, forwardSpeed(last_kf.state)};
+    if (velocity) wheel_ref = WheelGateReference{t_end, *wheel_speed, 0.0};
   }
   if (have_scan || !standstill) prev_cloud = pp.cloud;  // standing still, an empty scan keeps the last target
   prev_kf_time = t_end;
@@ -420,6 +405,17 @@ std::optional<double> Estimator::Impl::wheelSpeedOver(double a, double b) const 
   }
   if (n == 0) return std::nullopt;
   return config.wio.wheel_speed_scale * sum / static_cast<double>(n);
+}
+
+bool Estimator::Impl::wheelGateAccepts(double t, double v_wheel, bool imu_gap) const {
+  const OdometryConfig& o = config.odometry;
+  // No test without a recent reference or across an IMU gap (no prediction to test against).
+  if (o.wheel_gate_speed <= 0.0 || imu_gap || !wheel_ref || t - wheel_ref->t > o.wheel_gate_max_duration) return true;
+  const double innovation = (v_wheel - wheel_ref->v_wheel) - wheel_ref->imu_dv;
+  if (std::abs(innovation) <= o.wheel_gate_speed) return true;
+  spdlog::debug("wheel factor at t={:.3f} skipped: the wheel speed changed {:.3f} m/s more than the IMU's since t={:.3f}",
+                t, innovation, wheel_ref->t);
+  return false;
 }
 
 double Estimator::Impl::forwardSpeed(const NavState& x) const {

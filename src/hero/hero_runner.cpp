@@ -33,7 +33,10 @@ HeroRunner::HeroRunner(const LionConfig& config, HeroCallbacks callbacks)
       forward(lion_, o);
     };
     ecb.on_observability = [this](const ObservabilityOutput& o) {
-      supervisor_.monitor(lion_).kappa(o.t, o.kappa, config_.hero.trust_wheel_aided_lion && o.wheel_aided);
+      // Wheel-aided: the wheels observe what the scene does not. Slipping (the wheel factor
+      // skipped): LION coasts on the IMU, and WIO would run on the same slipping wheels.
+      const bool aided = config_.hero.trust_wheel_aided_lion && (o.wheel_aided || o.wheel_slip);
+      supervisor_.monitor(lion_).kappa(o.t, o.kappa, aided);
       if (cb_.lion.on_observability) cb_.lion.on_observability(o);
     };
     lion_estimator_ = std::make_unique<Estimator>(config_, EstimatorMethod::kLion, ecb);

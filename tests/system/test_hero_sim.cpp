@@ -17,12 +17,14 @@ struct HeroSimRun {
   std::size_t imu_sent = 0;
 };
 
-HeroSimRun runHeroOnSimulation(const sim::Scenario& scenario, double duration, const Mutator& mutate) {
+HeroSimRun runHeroOnSimulation(const sim::Scenario& scenario, double duration, const Mutator& mutate,
+                               const std::function<void(LionConfig&)>& tweak = {}) {
   sim::SimulatorOptions so;
   so.seed = 1;
   so.duration = duration;
   sim::Simulator simulator(scenario, so);
-  const LionConfig config = sim::calibrationConfig(simulator);
+  LionConfig config = sim::calibrationConfig(simulator);
+  if (tweak) tweak(config);
   HeroSimRun run;
   hero::HeroCallbacks cb;
   cb.on_odometry = [&](const hero::SupervisedOutput& o) {
@@ -94,6 +96,31 @@ TEST(HeroSim, LidarDropoutHandsOverToWioAndBack) {
   std::printf("hero with a 2 s lidar dropout: t=%.2f%%, final %.3f m\n", r.paper.t_percent,
               r.paper.final_position_error);
   EXPECT_LT(r.paper.final_position_error, 1.5);
+}
+
+// Into the shaft (kappa above 10 from ~8 s on): the paper's switch on kappa hands over to
+// WIO; with hero.trust_wheel_aided_lion (default) LION's wheel factor covers the shaft and
+// LION stays active.
+TEST(HeroSim, KappaSwitchUnlessLionIsWheelAided) {
+  const sim::Scenario scenario = loadTestScenario("arch-coal-mine");
+  auto kappaSwitches = [](const HeroSimRun& run) {
+    std::size_t n = 0;
+    for (const auto& s : run.switches) {
+      std::printf("switch t=%.3f %s -> %s: %s\n", s.t, s.from.c_str(), s.to.c_str(), s.reason.c_str());
+      if (s.to == "wio" && s.reason.find("degenerate") != std::string::npos) ++n;
+    }
+    return n;
+  };
+  const HeroSimRun trusting = runHeroOnSimulation(scenario, 25.0, {});
+  const HeroSimRun paper =
+      runHeroOnSimulation(scenario, 25.0, {}, [](LionConfig& c) { c.hero.trust_wheel_aided_lion = false; });
+  EXPECT_EQ(kappaSwitches(trusting), 0u);
+  EXPECT_GE(kappaSwitches(paper), 1u);
+  const EvalResult rt = evaluateRun(trusting.gt, trusting.out), rp = evaluateRun(paper.gt, paper.out);
+  std::printf("25 s into the shaft: trusting wheel-aided LION t=%.2f%% final %.3f m | switching on kappa t=%.2f%% final %.3f m\n",
+              rt.paper.t_percent, rt.paper.final_position_error, rp.paper.t_percent, rp.paper.final_position_error);
+  EXPECT_LT(rt.paper.t_percent, 3.0);
+  EXPECT_LT(rp.paper.t_percent, 3.0);
 }
 
 }  // namespace

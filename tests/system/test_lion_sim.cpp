@@ -226,15 +226,17 @@ TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
               wheel.summary.wheel_factors, wheel.summary.keyframes, eg.paper.t_percent, eg.paper.final_position_error,
               gated.summary.wheel_factors, degenerate);
   EXPECT_EQ(plain.summary.wheel_factors, 0u);
-  EXPECT_GT(wheel.summary.wheel_factors + wheel.summary.scans_standstill + wheel.summary.wheel_factors_gated + 10,
-            wheel.summary.keyframes);
+  // Every keyframe (standstill ones included) gets the factor or is skipped by the slip
+  // gate, but for the first few before wheel data covers the keyframe time.
+  EXPECT_GT(wheel.summary.wheel_factors + wheel.summary.wheel_factors_gated + 5, wheel.summary.keyframes);
   EXPECT_LT(ew.paper.final_position_error, ep.paper.final_position_error);
   EXPECT_LT(ew.paper.t_percent, 3.0);
+  EXPECT_LT(ep.paper.t_percent, 3.0);  // lidar-inertial, measured 1.62 % over these 40 s
   // Gated: only degenerate scans get the factor (all of them, given wheel data near their time).
   EXPECT_GT(gated.summary.wheel_factors, 0u);
   EXPECT_LT(gated.summary.wheel_factors, gated.summary.keyframes);
   EXPECT_LE(gated.summary.wheel_factors, degenerate);
-  EXPECT_GE(gated.summary.wheel_factors + gated.summary.wheel_factors_gated + gated.summary.scans_standstill, degenerate);
+  EXPECT_GE(gated.summary.wheel_factors + gated.summary.wheel_factors_gated + 5, degenerate);
   EXPECT_LT(eg.paper.final_position_error, ep.paper.final_position_error);
 }
 
@@ -243,8 +245,11 @@ TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
 // odometry.wheel_gate_speed, and the slip does not reach the estimate.
 TEST(LionSim, WheelGateSkipsASlipPatch) {
   const sim::Scenario& m = mine();
-  const Mutator slip = [](sim::SimMessage& msg) {
-    if (msg.kind == sim::SimMessage::Kind::kWheel && msg.wheel.t > 115.0 && msg.wheel.t < 123.0) msg.wheel.v_forward *= 1.6;
+  const double t0 = m.start_time;
+  const Mutator slip = [t0](sim::SimMessage& msg) {
+    if (msg.kind == sim::SimMessage::Kind::kWheel && msg.wheel.t > t0 + 15.0 && msg.wheel.t < t0 + 23.0) {
+      msg.wheel.v_forward *= 1.6;
+    }
     return true;
   };
   const SimRun gated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, {}, slip);
@@ -253,7 +258,9 @@ TEST(LionSim, WheelGateSkipsASlipPatch) {
   const EvalResult eu = evaluateRun(ungated.gt, ungated.odometry);
   std::printf("injected slip: gate 0.2 m/s final %.3f m (%zu wheel factors skipped) | no gate %.3f m\n",
               eg.paper.final_position_error, gated.summary.wheel_factors_gated, eu.paper.final_position_error);
-  EXPECT_GE(gated.summary.wheel_factors_gated, 60u);  // most of the 80 keyframes of the patch
+  // Most of the 80 keyframes of the patch, and none after it (no lock-out).
+  EXPECT_GE(gated.summary.wheel_factors_gated, 60u);
+  EXPECT_LE(gated.summary.wheel_factors_gated, 90u);
   EXPECT_EQ(ungated.summary.wheel_factors_gated, 0u);
   EXPECT_LT(eg.paper.final_position_error, 0.5 * eu.paper.final_position_error);
 }

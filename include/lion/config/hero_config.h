@@ -35,7 +35,10 @@ struct HeroConfig : cfg::Section {
   double kappa_high = 10.0;
   double kappa_low = 7.0;
   /// A scan above kappa_high on which LION had a wheel factor (odometry.wheel_factor) does
-  /// not make LION degenerate: the wheels observe the direction the scene does not.
+  /// not make LION degenerate: the wheels observe the direction the scene does not. Nor
+  /// does one whose wheel factor the slip gate skipped (odometry.wheel_gate_speed): LION
+  /// coasts on the IMU for at most wheel_gate_max_duration, and WIO would run on the same
+  /// slipping wheels.
   bool trust_wheel_aided_lion = true;
   /// How the output continues on a switch: "yaw_only" composes the new source's relative
   /// motion with a heading and position offset (both sources are gravity-aligned, so roll

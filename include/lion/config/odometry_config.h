@@ -43,9 +43,10 @@ struct OdometryConfig : cfg::Section {
   double wheel_vertical_sigma = 0.05;  ///< [m/s]
   double wheel_window = 0.05;          ///< half-width of the averaging window [s]
   /// A keyframe's wheel factor is skipped when the wheel speed changed by more than this
-  /// beyond the change of forward speed the IMU measured, both since the last keyframe with
-  /// a wheel factor (wheels slipping; 0: never) [m/s]; not across an IMU gap, and for at
-  /// most wheel_gate_max_duration in a row.
+  /// beyond the change of forward speed the IMU integrated, both since the last keyframe
+  /// with a wheel factor (wheels slipping; 0: never) [m/s]. Not across an IMU gap, and not
+  /// when that keyframe is older than wheel_gate_max_duration (the wheels are then taken
+  /// again and become the new reference).
   double wheel_gate_speed = 0.2;
   double wheel_gate_max_duration = 10.0;  ///< [s]
 

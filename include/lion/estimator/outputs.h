@@ -29,6 +29,7 @@ struct ObservabilityOutput {
   double kappa_schur = 0.0;             ///< the Schur-complement variant, for comparison
   bool degenerate = false;              ///< kappa above the configured threshold
   bool wheel_aided = false;             ///< the keyframe got a wheel factor (odometry.wheel_factor)
+  bool wheel_slip = false;              ///< its wheel factor was skipped: wheels slipping (odometry.wheel_gate_speed)
 };
 
 /// Input and estimator health, emitted once per processed scan and on state changes.
