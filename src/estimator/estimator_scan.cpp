@@ -224,9 +224,8 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   if (have_scan && (standstill || have_prev)) fillObservability(*pp.cloud, config.observability, obs);
   const double frontend_ms = msSince(t_start);
 
-  // Wheel factor: the wheel speed; only where the scan leaves a
-  // direction unobserved (kappa above observability.kappa_threshold) with
-  // odometry.wheel_factor_only_degenerate; not while the wheels disagree with the IMU.
+  // Wheel factor: on every keyframe with wheel data (with odometry.wheel_factor_only_degenerate
+  // only where kappa is above observability.kappa_threshold), unless the slip gate skips it.
   const OdometryConfig& oc = config.odometry;
   if (wheel_ref) wheel_ref->imu_dv += forwardSpeed(predicted) - forwardSpeed(last_kf.state);
   const std::optional<double> wheel_speed = wheelSpeedOver(t_end - oc.wheel_window, t_end + oc.wheel_window);

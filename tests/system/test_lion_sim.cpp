@@ -241,8 +241,9 @@ TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
 }
 
 // Wheels that suddenly read 60 % fast for 8 s in the shaft (an injected slip patch): the
-// wheel factor is skipped while the wheels disagree with the IMU prediction by more than
-// odometry.wheel_gate_speed, and the slip does not reach the estimate.
+// wheel factor is skipped while the wheel speed's change since the last used wheel factor
+// exceeds the IMU-integrated change by more than odometry.wheel_gate_speed, and the slip
+// does not reach the estimate.
 TEST(LionSim, WheelGateSkipsASlipPatch) {
   const sim::Scenario& m = mine();
   const double t0 = m.start_time;
