@@ -63,8 +63,22 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
     std::printf("  wheel factors: %zu (%zu skipped: wheels disagree with the IMU)\n", s.wheel_factors,
                 s.wheel_factors_gated);
   }
+  if (s.long_baseline_factors > 0 || s.long_baseline_rejected > 0) {
+    std::printf("  long-baseline lidar factors: %zu (%zu rejected by the GICP checks)\n", s.long_baseline_factors,
+                s.long_baseline_rejected);
+  }
   std::printf("  time: %.2f s wall (%.1fx real time); front-end %.2f ms/scan, back-end %.2f ms/scan\n", wall,
               wall > 0 ? span / wall : 0.0, s.mean_frontend_ms, s.mean_backend_ms);
+  if (s.extrinsic_online) {
+    const lion::Vec3 t = s.T_B_L.translation();
+    const lion::Vec6& sg = s.T_B_L_sigma;
+    std::printf("  extrinsic T_B_L (online): translation (%.4f, %.4f, %.4f) m", t.x(), t.y(), t.z());
+    if (sg.allFinite()) {
+      std::printf(" +- (%.4f, %.4f, %.4f) m, rotation +- (%.2f, %.2f, %.2f) deg", sg(3), sg(4), sg(5),
+                  sg(0) * 180.0 / M_PI, sg(1) * 180.0 / M_PI, sg(2) * 180.0 / M_PI);
+    }
+    std::printf("\n");
+  }
   std::printf("  final health: %s%s\n", lion::toString(s.final_state),
               s.moving_start ? " (initialized while moving: best-effort gravity)" : "");
 }

@@ -59,6 +59,7 @@ void FixedLagSmoother::initialize(const NavState& state, const ImuBias& bias, co
   window_.clear();
   factors_.clear();
   dropped_any_ = false;
+  last_extrinsic_covariance_t_.reset();
   poseToParams(extrinsics_config_.T_B_L.toPose(), T_B_L_);
 
   auto kf = std::make_unique<Keyframe>();
@@ -117,9 +118,25 @@ KeyframeEstimate FixedLagSmoother::latest() const {
 
 Pose FixedLagSmoother::extrinsic() const { return paramsToPose(T_B_L_); }
 
+bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t) {
+  const bool finite = finitePose(m.T_Lprev_Lcurr) && m.information.allFinite();
+  const bool symmetric = finite && (m.information - m.information.transpose()).norm() <= 1e-6 * (1.0 + m.information.norm());
+  if (!finite || !symmetric) {
+    spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored", t);
+    return false;
+  }
+  const Mat6 info = m.information / config_.lidar_covariance_scale;
+  std::unique_ptr<ceres::LossFunction> loss;
+  if (config_.lidar_robust_kernel == "huber") loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
+  if (config_.lidar_robust_kernel == "cauchy") loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
+  addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, info), {from.pose, to.pose, T_B_L_}, std::move(loss));
+  return true;
+}
+
 SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& preint,
                                              const std::optional<LidarMeasurement>& lidar,
-                                             const std::optional<WheelVelocityMeasurement>& wheel) {
+                                             const std::optional<WheelVelocityMeasurement>& wheel,
+                                             const std::vector<LidarLink>& links) {
   const auto t_start = std::chrono::steady_clock::now();
   SmootherResult res;
   auto reject = [&](const std::string& why) {
@@ -159,20 +176,24 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
   addFactor(FactorKind::kImu, std::make_unique<ImuFactor>(preint, g_W_),
             {prev_kf.pose, prev_kf.speed_bias, cur.pose, cur.speed_bias});
 
-  if (lidar) {
-    const bool finite = finitePose(lidar->T_Lprev_Lcurr) && lidar->information.allFinite();
-    const bool symmetric =
-        finite && (lidar->information - lidar->information.transpose()).norm() <= 1e-6 * (1.0 + lidar->information.norm());
-    if (!finite || !symmetric) {
-      spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored", t);
-      res.message = "lidar measurement ignored (not finite or not symmetric)";
+  if (lidar && !addLidarFactor(*lidar, prev_kf, cur, t)) {
+    res.message = "lidar measurement ignored (not finite or not symmetric)";
+  }
+  for (const LidarLink& link : links) {
+    Keyframe* from = nullptr;
+    for (auto it = window_.rbegin() + 1; it != window_.rend(); ++it) {
+      if ((*it)->t == link.t_from) {
+        from = it->get();
+        break;
+      }
+    }
+    if (!from) {
+      spdlog::warn("FixedLagSmoother: lidar link from t={:.6f} ignored: no such keyframe in the window", link.t_from);
+      ++res.links_ignored;
+    } else if (addLidarFactor(link.measurement, *from, cur, t)) {
+      ++res.links_added;
     } else {
-      const Mat6 info = lidar->information / config_.lidar_covariance_scale;
-      std::unique_ptr<ceres::LossFunction> loss;
-      if (config_.lidar_robust_kernel == "huber") loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
-      if (config_.lidar_robust_kernel == "cauchy") loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
-      addFactor(FactorKind::kLidar, makeLidarFactor(lidar->T_Lprev_Lcurr, info), {prev_kf.pose, cur.pose, T_B_L_},
-                std::move(loss));
+      ++res.links_ignored;
     }
   }
 
@@ -186,6 +207,8 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
 
   SmootherResult solved = solve();
   solved.message = res.message.empty() ? solved.message : res.message;
+  solved.links_added = res.links_added;
+  solved.links_ignored = res.links_ignored;
   solved.marginalized = shrinkWindow(solved.prior_rank);
   solved.window_size = static_cast<int>(window_.size());
   solved.total_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
@@ -263,6 +286,24 @@ SmootherResult FixedLagSmoother::solve() {
     res.message = "solver failed: " + summary.message;
   }
 
+  // The extrinsic's marginal covariance (extrinsics.covariance_interval): how well the
+  // motion so far has observed T_B_L, direction by direction.
+  const double t_now = window_.back()->t;
+  if (extrinsics_config_.estimate_online && extrinsics_config_.covariance_interval > 0.0 && res.solver.usable &&
+      (!last_extrinsic_covariance_t_ || t_now - *last_extrinsic_covariance_t_ >= extrinsics_config_.covariance_interval - 1e-9)) {
+    last_extrinsic_covariance_t_ = t_now;
+    ceres::Covariance::Options copts;
+    copts.num_threads = config_.num_threads;
+    ceres::Covariance covariance(copts);
+    const std::vector<std::pair<const double*, const double*>> blocks{{T_B_L_, T_B_L_}};
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> C;
+    if (covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlockInTangentSpace(T_B_L_, T_B_L_, C.data())) {
+      res.extrinsic_covariance = Mat6(C);  // tangent [phi; rho]: rho is the translation in B
+      res.extrinsic_covariance_valid = res.extrinsic_covariance.allFinite();
+    } else {
+      spdlog::warn("FixedLagSmoother: covariance of the extrinsic could not be computed");
+    }
+  }
   if (config_.compute_covariance && res.solver.usable) {
     ceres::Covariance::Options copts;
     copts.num_threads = config_.num_threads;

@@ -53,6 +53,12 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
   imu_noise = imuNoiseFromConfig(c.imu);
   health.state = HealthState::kInitializing;
   health.reason = "waiting for static IMU data";
+  const int n = c.odometry.long_baseline_keyframes;
+  if (n > 1 && static_cast<double>(n) / c.lidar.rate >= c.smoother.window) {
+    spdlog::warn("odometry.long_baseline_keyframes {} at {} Hz spans {:.2f} s, not inside smoother.window {:.2f} s: "
+                 "no long-baseline factor will be added",
+                 n, c.lidar.rate, static_cast<double>(n) / c.lidar.rate, c.smoother.window);
+  }
 }
 
 Estimator::Estimator(const LionConfig& config, EstimatorMethod method, EstimatorCallbacks callbacks)
@@ -127,6 +133,9 @@ EstimatorSummary Estimator::summary() const {
   s.final_state = impl_->health.state;
   s.initialized = impl_->initialized;
   s.moving_start = impl_->moving_start;
+  s.T_B_L = impl_->T_B_L;
+  s.T_B_L_sigma = impl_->T_B_L_sigma;
+  s.extrinsic_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_online;
   return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Private state of lion::Estimator (shared by the estimator_*.cpp files).
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -57,10 +58,14 @@ struct Estimator::Impl {
   std::unique_ptr<FixedLagSmoother> smoother;
   Gicp gicp;
   PreprocessedCloudPtr prev_cloud;       ///< target of the next alignment
+  /// Clouds of the latest keyframes (time, cloud), newest last, for the long-baseline
+  /// factor (odometry.long_baseline_keyframes); cleared when the smoother (re)starts.
+  std::deque<std::pair<double, PreprocessedCloudPtr>> keyframe_clouds;
   double prev_kf_time = 0.0;
   bool have_keyframe = false;
   KeyframeEstimate last_kf;              ///< latest smoothed keyframe
   Pose T_B_L;                            ///< current extrinsic estimate
+  Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());  ///< latest extrinsic sigmas (KeyframeOutput)
   Mat6 last_kf_cov = Mat6::Identity() * 1e-6;
 
   // ---- scan-to-scan chain
@@ -92,6 +97,14 @@ struct Estimator::Impl {
   /// The slip gate (odometry.wheel_gate_speed): false when the wheel speed at t changed,
   /// since the reference, by more than the gate beyond the IMU-integrated change.
   bool wheelGateAccepts(double t, double v_wheel, bool imu_gap) const;
+  /// The long-baseline lidar link for the keyframe at t_end (odometry.long_baseline_keyframes):
+  /// GICP of `cloud` against the keyframe cloud that many keyframes back, from the guess
+  /// through the smoothed window and T_Lprev_Lcurr; nullopt when not due, not available or rejected.
+  std::optional<LidarLink> longBaselineLink(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr);
+  /// A GICP result as a lidar measurement, or the reason it is rejected (inliers, deviation
+  /// from the guess, non-finite Hessian; odometry.* checks); degeneracy-aware if configured.
+  std::optional<LidarMeasurement> lidarMeasurement(const GicpResult& r, const Pose& guess, std::size_t source_size,
+                                                   std::string* reject_reason);
   /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
   bool standstillWithin(double a, double b) const;
   // estimator_output.cpp

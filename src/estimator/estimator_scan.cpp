@@ -136,6 +136,8 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     wheel_ref.reset();
     last_kf = smoother->latest();
     prev_cloud = pp.cloud;
+    keyframe_clouds.clear();
+    if (pp.cloud && !pp.cloud->empty()) keyframe_clouds.emplace_back(t_end, pp.cloud);
     prev_kf_time = t_end;
     have_keyframe = true;
     ++summary.keyframes;
@@ -195,34 +197,12 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     ++summary.scans_standstill;
   } else if (have_scan && have_prev) {
     const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
-    const Vec6 dev = boxMinus(guess, r.T_target_source);
-    const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(pp.cloud->size());
-    if (static_cast<int>(r.num_inliers) < config.odometry.min_inliers || ratio < config.odometry.min_inlier_ratio) {
-      reject_reason = "too few GICP inliers (" + std::to_string(r.num_inliers) + ")";
-    } else if (dev.tail<3>().norm() > config.odometry.max_guess_deviation_translation ||
-               dev.head<3>().norm() > config.odometry.max_guess_deviation_rotation) {
-      reject_reason = "GICP result far from the IMU guess";
-    } else if (!r.H.allFinite()) {
-      reject_reason = "GICP Hessian not finite";
-    } else {
-      LidarMeasurement m;
-      m.T_Lprev_Lcurr = r.T_target_source;
-      m.information = 0.5 * (r.H + r.H.transpose());  // the smoother applies smoother.lidar_covariance_scale
-      if (config.odometry.degeneracy_aware) {
-        const DegeneracyResult dr =
-            removeDegenerateInformation(m.information, config.odometry.degeneracy_ratio, config.odometry.degenerate_weight);
-        if (!dr.degenerate_directions.empty()) {
-          m.information = dr.information;
-          ++summary.scans_degenerate;
-        }
-      }
-      lidar = m;
-    }
+    lidar = lidarMeasurement(r, guess, pp.cloud->size(), &reject_reason);
   } else {
     reject_reason = "empty scan after preprocessing";
   }
   if (have_scan && (standstill || have_prev)) fillObservability(*pp.cloud, config.observability, obs);
-  const double frontend_ms = msSince(t_start);
+  double frontend_ms = msSince(t_start);
 
   // Wheel factor: on every keyframe with wheel data (with odometry.wheel_factor_only_degenerate
   // only where kappa is above observability.kappa_threshold), unless the slip gate skips it.
@@ -242,9 +222,20 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   }
   obs.wheel_aided = velocity.has_value();
 
+  // Long-baseline lidar factor (odometry.long_baseline_keyframes).
+  std::vector<LidarLink> links;
+  if (!standstill && have_scan) {
+    const auto t_link = Clock::now();
+    if (std::optional<LidarLink> link = longBaselineLink(*pp.cloud, lidar ? lidar->T_Lprev_Lcurr : guess)) {
+      links.push_back(std::move(*link));
+    }
+    frontend_ms += msSince(t_link);
+  }
+
   // Back-end.
   const auto t_back = Clock::now();
-  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, velocity);
+  const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, velocity, links);
+  summary.long_baseline_factors += static_cast<std::size_t>(res.links_added);
   const double backend_ms = msSince(t_back);
   frontend_ms_sum += frontend_ms;
   backend_ms_sum += backend_ms;
@@ -260,15 +251,27 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     if (x.v_W.norm() > config.odometry.max_speed) x.v_W.setZero();
     smoother->initialize(x, last_kf.bias);
     wheel_ref.reset();
+    keyframe_clouds.clear();
+    if (config.extrinsics.estimate_online) {
+      spdlog::warn("the online extrinsic restarts from its prior (extrinsics.T_B_L)");
+      T_B_L = smoother->extrinsic();
+      T_B_L_sigma.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
     last_kf = smoother->latest();
     updateHealth(t_end, "smoother re-initialized", HealthState::kError);
   } else {
     last_kf = res.latest;
     T_B_L = res.T_B_L;
+    if (res.extrinsic_covariance_valid) T_B_L_sigma = res.extrinsic_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
     if (res.covariance_valid) last_kf_cov = res.covariance;
     if (velocity) wheel_ref = WheelGateReference{t_end, *wheel_speed, 0.0};
   }
   if (have_scan || !standstill) prev_cloud = pp.cloud;  // standing still, an empty scan keeps the last target
+  if (have_scan) {
+    keyframe_clouds.emplace_back(t_end, pp.cloud);
+    const std::size_t keep = static_cast<std::size_t>(std::max(1, config.odometry.long_baseline_keyframes));
+    while (keyframe_clouds.size() > keep) keyframe_clouds.pop_front();
+  }
   prev_kf_time = t_end;
   imu.dropBefore(t_end - 0.5);
   restartOutput(last_kf.state, last_kf.bias, last_kf_cov);
@@ -301,7 +304,8 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   if (callbacks.on_health) callbacks.on_health(health);
   if (callbacks.on_observability) callbacks.on_observability(obs);
   if (callbacks.on_keyframe) {
-    callbacks.on_keyframe({t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, lidar.has_value(), standstill});
+    callbacks.on_keyframe(
+        {t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, lidar.has_value(), standstill, T_B_L_sigma});
   }
 }
 
@@ -390,6 +394,64 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
   if (callbacks.on_observability && !first) callbacks.on_observability(obs);
   if (callbacks.on_keyframe) callbacks.on_keyframe({t_end, out.T_W_B, out.v_W, init_bias, T_B_L, used});
   updateHealth(t_end, used || first ? "" : "GICP rejected: constant-velocity/IMU guess used", out.health);
+}
+
+std::optional<LidarMeasurement> Estimator::Impl::lidarMeasurement(const GicpResult& r, const Pose& guess,
+                                                                  std::size_t source_size, std::string* reject_reason) {
+  const Vec6 dev = boxMinus(guess, r.T_target_source);
+  const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, source_size));
+  if (static_cast<int>(r.num_inliers) < config.odometry.min_inliers || ratio < config.odometry.min_inlier_ratio) {
+    *reject_reason = "too few GICP inliers (" + std::to_string(r.num_inliers) + ")";
+    return std::nullopt;
+  }
+  if (dev.tail<3>().norm() > config.odometry.max_guess_deviation_translation ||
+      dev.head<3>().norm() > config.odometry.max_guess_deviation_rotation) {
+    *reject_reason = "GICP result far from the IMU guess";
+    return std::nullopt;
+  }
+  if (!r.H.allFinite()) {
+    *reject_reason = "GICP Hessian not finite";
+    return std::nullopt;
+  }
+  LidarMeasurement m;
+  m.T_Lprev_Lcurr = r.T_target_source;
+  m.information = 0.5 * (r.H + r.H.transpose());  // the smoother applies smoother.lidar_covariance_scale
+  if (config.odometry.degeneracy_aware) {
+    const DegeneracyResult dr =
+        removeDegenerateInformation(m.information, config.odometry.degeneracy_ratio, config.odometry.degenerate_weight);
+    if (!dr.degenerate_directions.empty()) {
+      m.information = dr.information;
+      ++summary.scans_degenerate;
+    }
+  }
+  return m;
+}
+
+std::optional<LidarLink> Estimator::Impl::longBaselineLink(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr) {
+  const OdometryConfig& o = config.odometry;
+  const std::size_t n = static_cast<std::size_t>(o.long_baseline_keyframes);
+  if (n < 2 || keyframe_clouds.size() < n || cloud.empty()) return std::nullopt;
+  if ((summary.keyframes + 1) % static_cast<std::size_t>(o.long_baseline_every) != 0) return std::nullopt;
+  const auto& [t_from, target] = keyframe_clouds[keyframe_clouds.size() - n];
+  // The older keyframe's smoothed pose (it must still be in the window).
+  std::optional<Pose> T_W_Bfrom;
+  for (const KeyframeEstimate& k : smoother->keyframes()) {
+    if (k.state.t == t_from) T_W_Bfrom = k.state.T_W_B;
+  }
+  if (!T_W_Bfrom) return std::nullopt;
+  const Pose guess = (*T_W_Bfrom * T_B_L).inverse() * (last_kf.state.T_W_B * T_B_L) * T_Lprev_Lcurr;
+  const GicpResult r = gicp.align(*target, cloud, guess);
+  std::string why;
+  const bool count = config.odometry.degeneracy_aware;
+  const std::size_t degenerate_before = summary.scans_degenerate;
+  std::optional<LidarMeasurement> m = lidarMeasurement(r, guess, cloud.size(), &why);
+  if (count) summary.scans_degenerate = degenerate_before;  // counted once per scan, by the scan-to-scan factor
+  if (!m) {
+    spdlog::debug("long-baseline lidar factor from t={:.3f} rejected: {}", t_from, why);
+    ++summary.long_baseline_rejected;
+    return std::nullopt;
+  }
+  return LidarLink{t_from, *m};
 }
 
 std::optional<double> Estimator::Impl::wheelSpeedOver(double a, double b) const {

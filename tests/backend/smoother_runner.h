@@ -20,6 +20,9 @@ struct Scenario {
   double lidar_sigma_rot = 1e-3;    ///< [rad] (also the information of the factor)
   double lidar_sigma_trans = 2e-3;  ///< [m]
   std::uint32_t lidar_seed = 7;
+  /// > 1: every keyframe also gets a lidar link (LidarLink) from the keyframe this many
+  /// keyframes back, same noise as the consecutive factor.
+  int link_keyframes = 0;
 };
 
 /// Per-keyframe callback: (time, result).
@@ -34,7 +37,13 @@ inline void runScenario(Scenario sc, FixedLagSmoother& smoother, const StepCallb
     const Preintegration pre = sc.imu.preintegrate(t0, t1, smoother.latest().bias);
     const LidarMeasurement m = relativeLidar(sc.imu.traj, sc.T_B_L_true, t0, t1, sc.lidar_sigma_rot,
                                              sc.lidar_sigma_trans, sc.lidar_noise ? &lidar_rng : nullptr);
-    const SmootherResult r = smoother.addKeyframe(t1, pre, m);
+    std::vector<LidarLink> links;
+    if (sc.link_keyframes > 1 && k > sc.link_keyframes) {
+      const double tf = (k - sc.link_keyframes) * sc.keyframe_dt;
+      links.push_back({tf, relativeLidar(sc.imu.traj, sc.T_B_L_true, tf, t1, sc.lidar_sigma_rot, sc.lidar_sigma_trans,
+                                         sc.lidar_noise ? &lidar_rng : nullptr)});
+    }
+    const SmootherResult r = smoother.addKeyframe(t1, pre, m, std::nullopt, links);
     if (cb) cb(t1, r);
   }
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "smoother_runner.h"
 
@@ -104,17 +105,22 @@ struct ExtrinsicErrors {
   double rot20 = 0.0;                     ///< rotation error after 20 s [rad]
 };
 
-ExtrinsicErrors calibrate(bool noisy) {
+/// 20 s of calibration motion: the lever arm is seen through omega x t_B_L, so excite
+/// rotation (rates up to ~1 rad/s); with IMU noise the translation is noise-limited
+/// otherwise (measured 1.7 cm after 20 s at rot_scale 1, 6 mm at 3).
+test::Scenario calibrationScenario(bool noisy) {
   test::Scenario sc;
   sc.duration = 20.0;
   sc.lidar_noise = noisy;
   sc.imu.add_noise = noisy;
   sc.lidar_sigma_rot = 5e-4;
   sc.lidar_sigma_trans = 1e-3;
-  // Calibration motion: the lever arm is seen through omega x t_B_L, so excite rotation
-  // (rates up to ~1 rad/s); with IMU noise the translation is noise-limited otherwise
-  // (measured 1.7 cm after 20 s at rot_scale 1, 6 mm at 3).
   sc.imu.traj.rot_scale = 3.0;
+  return sc;
+}
+
+ExtrinsicErrors calibrate(bool noisy) {
+  const test::Scenario sc = calibrationScenario(noisy);
   // Start 0.1 m off in y and 3 deg off in rotation; prior sigmas 0.2 m / 5 deg (defaults).
   const Pose T_guess = makePose(sc.T_B_L_true.linear() * expSO3(Vec3(0.03, -0.03, 0.03)),
                                 sc.T_B_L_true.translation() + Vec3(0.0, 0.1, 0.0));
@@ -149,6 +155,118 @@ TEST(Smoother, EstimatesExtrinsicOnlineWithNoise) {
   EXPECT_LT(e.rot20, 0.2 * M_PI / 180.0);
 }
 
+// Closed form: with roll = pitch = 0 the robot only yaws about B's z axis, so no factor
+// depends on the extrinsic translation along z ((R_Bi_Bj - I) e_z = 0, and omega x e_z = 0
+// in the IMU): its marginal sigma must stay exactly at the prior. x and y are seen through
+// the yaw, but a constant yaw rate confounds them with a constant accelerometer bias
+// (omega x (omega x t) is constant in B), so they shrink only a little in 10 s.
+TEST(Smoother, ExtrinsicCovarianceShowsWhatTheMotionObserves) {
+  test::Scenario sc;
+  sc.duration = 10.0;
+  sc.imu.traj.rot_scale = 0.0;  // yaw at 0.2 rad/s only
+  sc.T_B_L_true = makePose(Mat3::Identity(), Vec3(0.15, 0.1, 0.25));
+  SmootherConfig cfg;
+  cfg.lidar_covariance_scale = 1.0;  // the synthetic lidar information is the true one
+  const ExtrinsicsConfig ext = test::extrinsicsFrom(sc.T_B_L_true);
+  FixedLagSmoother s(cfg, ext, kGravity);
+  int computed = 0;
+  Mat6 last = Mat6::Zero();
+  test::runScenario(sc, s, [&](double, const SmootherResult& r) {
+    if (!r.extrinsic_covariance_valid) return;
+    ++computed;
+    last = r.extrinsic_covariance;
+  });
+  const Vec6 sigma = last.diagonal().cwiseSqrt();
+  std::printf("yaw only, 10 s: extrinsic sigma translation (%.5f, %.5f, %.5f) m, rotation (%.5f, %.5f, %.5f) rad\n",
+              sigma(3), sigma(4), sigma(5), sigma(0), sigma(1), sigma(2));
+  EXPECT_GE(computed, 9);  // every extrinsics.covariance_interval (1 s) of keyframe time
+  EXPECT_LE(computed, 11);
+  EXPECT_NEAR(sigma(5), ext.prior_sigma_translation, 1e-4 * ext.prior_sigma_translation);
+  EXPECT_LT(sigma(3), 0.9 * ext.prior_sigma_translation);
+  EXPECT_LT(sigma(4), 0.9 * ext.prior_sigma_translation);
+  EXPECT_LT(sigma.head<3>().maxCoeff(), 0.1 * ext.prior_sigma_rotation);  // the rotation is seen by the gyro
+}
+
+TEST(Smoother, ExtrinsicCovarianceCoversTheCalibrationError) {
+  const test::Scenario sc = calibrationScenario(true);
+  const Pose T_guess = makePose(sc.T_B_L_true.linear(), sc.T_B_L_true.translation() + Vec3(0.0, 0.1, 0.0));
+  SmootherConfig cfg;
+  cfg.lidar_covariance_scale = 1.0;  // the synthetic lidar information is the true one
+  FixedLagSmoother s(cfg, test::extrinsicsFrom(T_guess), kGravity);
+  Mat6 first = Mat6::Zero(), last = Mat6::Zero();
+  test::runScenario(sc, s, [&](double, const SmootherResult& r) {
+    if (!r.extrinsic_covariance_valid) return;
+    if (first.isZero()) first = r.extrinsic_covariance;
+    last = r.extrinsic_covariance;
+  });
+  const Vec3 err = s.extrinsic().translation() - sc.T_B_L_true.translation();
+  const Vec3 sigma = last.diagonal().tail<3>().cwiseSqrt();
+  std::printf("20 s: extrinsic error (%.4f, %.4f, %.4f) m, sigma (%.4f, %.4f, %.4f) m (after 1 s: %.4f m in z)\n",
+              err.x(), err.y(), err.z(), sigma.x(), sigma.y(), sigma.z(), std::sqrt(first(5, 5)));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(err(i)), 3.0 * sigma(i)) << "axis " << i;
+    EXPECT_LT(sigma(i), 0.01) << "axis " << i;
+  }
+  EXPECT_GT(std::sqrt(first(5, 5)), 3.0 * sigma.z());  // it shrank as the motion went on
+}
+
+// Long-baseline lidar links (OdometryConfig::long_baseline_keyframes): a factor from the
+// keyframe 10 back adds information, so every marginal sigma of the extrinsic shrinks.
+TEST(Smoother, LongBaselineLinksAddInformation) {
+  struct Out {
+    Vec6 sigma = Vec6::Zero();
+    double error = 0.0;
+    int added = 0, ignored = 0;
+  };
+  auto run = [](int link_keyframes) {
+    test::Scenario sc;
+    sc.duration = 10.0;
+    sc.lidar_noise = true;
+    sc.imu.add_noise = true;
+    sc.link_keyframes = link_keyframes;
+    SmootherConfig cfg;
+    cfg.lidar_covariance_scale = 1.0;
+    const Pose T_guess = makePose(sc.T_B_L_true.linear(), sc.T_B_L_true.translation() + Vec3(0.0, 0.1, 0.0));
+    FixedLagSmoother s(cfg, test::extrinsicsFrom(T_guess), kGravity);
+    Out out;
+    test::runScenario(sc, s, [&](double, const SmootherResult& r) {
+      EXPECT_TRUE(r.ok) << r.message;
+      out.added += r.links_added;
+      out.ignored += r.links_ignored;
+      if (r.extrinsic_covariance_valid) out.sigma = r.extrinsic_covariance.diagonal().cwiseSqrt();
+    });
+    out.error = (s.extrinsic().translation() - sc.T_B_L_true.translation()).norm();
+    return out;
+  };
+  const Out plain = run(0), linked = run(10);
+  std::printf("10 s: extrinsic translation sigma (%.4f, %.4f, %.4f) m, error %.4f m; with links from 10 keyframes back "
+              "(%.4f, %.4f, %.4f) m, error %.4f m (%d links)\n",
+              plain.sigma(3), plain.sigma(4), plain.sigma(5), plain.error, linked.sigma(3), linked.sigma(4),
+              linked.sigma(5), linked.error, linked.added);
+  EXPECT_EQ(plain.added, 0);
+  EXPECT_EQ(linked.added, 90);  // keyframes 11..100
+  EXPECT_EQ(linked.ignored, 0);
+  for (int i = 0; i < 6; ++i) EXPECT_LT(linked.sigma(i), plain.sigma(i)) << "tangent " << i;
+  EXPECT_LT(linked.error, 3.0 * linked.sigma.tail<3>().norm());
+}
+
+TEST(Smoother, LidarLinkFromOutsideTheWindowIsIgnored) {
+  test::Scenario sc;
+  sc.duration = 1.0;
+  SmootherConfig cfg;
+  FixedLagSmoother s(cfg, test::extrinsicsFrom(sc.T_B_L_true), kGravity);
+  test::runScenario(sc, s);
+  const Preintegration pre = sc.imu.preintegrate(1.0, 1.1, s.latest().bias);
+  const LidarMeasurement m = test::relativeLidar(sc.imu.traj, sc.T_B_L_true, 1.0, 1.1, 1e-3, 2e-3, nullptr);
+  LidarMeasurement bad = m;
+  bad.information(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<LidarLink> links{{-5.0, m}, {0.55, m}, {0.5, bad}};  // not a keyframe, not a keyframe time, not finite
+  const SmootherResult r = s.addKeyframe(1.1, pre, m, std::nullopt, links);
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.links_added, 0);
+  EXPECT_EQ(r.links_ignored, 3);
+}
+
 TEST(Smoother, FixedExtrinsicIsNotEstimated) {
   test::Scenario sc;
   sc.duration = 4.0;
@@ -156,7 +274,10 @@ TEST(Smoother, FixedExtrinsicIsNotEstimated) {
   SmootherConfig cfg;
   const ExtrinsicsConfig ext = test::extrinsicsFrom(T_wrong, /*online=*/false);
   FixedLagSmoother s(cfg, ext, kGravity);
-  test::runScenario(sc, s, [&](double, const SmootherResult& r) { EXPECT_TRUE(r.ok) << r.message; });
+  test::runScenario(sc, s, [&](double, const SmootherResult& r) {
+    EXPECT_TRUE(r.ok) << r.message;
+    EXPECT_FALSE(r.extrinsic_covariance_valid);
+  });
   // Bitwise: the block was constant in every solve.
   EXPECT_EQ(s.extrinsic().matrix(), ext.T_B_L.toPose().matrix());
 }

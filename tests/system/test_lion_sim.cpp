@@ -185,24 +185,44 @@ namespace {
 // started from an identity extrinsic (prior sigmas 0.2 m / 5 deg, the defaults).
 TEST(LionSim, CalibratesTheExtrinsicOnline) {
   const sim::Scenario cal = loadTestScenario("calibration");
-  const SimRun run = runOnSimulation(cal, 27.0, EstimatorMethod::kLion, [](LionConfig& c) {
-    c.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
-    c.extrinsics.estimate_online = true;
-  });
-  ASSERT_FALSE(run.keyframe_outputs.empty());
+  auto calibrate = [&](int long_baseline_keyframes) {
+    return runOnSimulation(cal, 27.0, EstimatorMethod::kLion, [&](LionConfig& c) {
+      c.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
+      c.extrinsics.estimate_online = true;
+      c.odometry.long_baseline_keyframes = long_baseline_keyframes;
+    });
+  };
+  const SimRun plain = calibrate(0), linked = calibrate(10);
+  ASSERT_FALSE(plain.keyframe_outputs.empty());
+  ASSERT_FALSE(linked.keyframe_outputs.empty());
   const Vec3 truth(0.0, 0.1, 0.0);
-  const Vec3 est = run.keyframe_outputs.back().T_B_L.translation();
-  std::printf("extrinsic after %.1f s: (%.4f, %.4f, %.4f), error %.4f m (y %.4f m)\n",
-              run.keyframe_outputs.back().t - run.keyframe_outputs.front().t, est.x(), est.y(), est.z(),
-              (est - truth).norm(), std::abs(est.y() - truth.y()));
-  // Measured 2026-12-13 (27 s run, ~23 s of motion), with the wheel factor (default):
-  // (0.0039, 0.0957, 0.0199), y 4.3 mm off, 20.8 mm in all; lidar-inertial: (0.0005,
-  // 0.0882, 0.0135), 11.8 / 17.9 mm. z (the lever arm along gravity, excited only by the
-  // floor's gentle roll and pitch) is the worst: on a longer run it settles 4-5 cm off, and
-  // 7 cm with a noiseless lidar (a bias, not noise). The 1 cm is not met.
-  EXPECT_LT(std::abs(est.y() - truth.y()), 0.015);
-  EXPECT_LT(std::abs(est.x() - truth.x()), 0.01);
-  EXPECT_LT((est - truth).norm(), 0.04);
+  auto report = [&](const char* name, const SimRun& run) {
+    const KeyframeOutput& k = run.keyframe_outputs.back();
+    const Vec3 est = k.T_B_L.translation();
+    std::printf("%s: extrinsic after %.1f s: (%.4f, %.4f, %.4f), error %.4f m (x, y %.4f m), sigma (%.4f, %.4f, %.4f) m\n",
+                name, k.t - run.keyframe_outputs.front().t, est.x(), est.y(), est.z(), (est - truth).norm(),
+                (est - truth).head<2>().norm(), k.T_B_L_sigma(3), k.T_B_L_sigma(4), k.T_B_L_sigma(5));
+    return k;
+  };
+  const KeyframeOutput kp = report("consecutive factors", plain);
+  const KeyframeOutput kl = report("with long-baseline links", linked);
+  // Measured 2026-12-13 (27 s run, ~23 s of motion, seed 1): (0.0039, 0.0957, 0.0199),
+  // sigma (0.049, 0.057, 0.184) m; with links (-0.0015, 0.1043, 0.0507), sigma (0.009,
+  // 0.010, 0.083) m. x and y meet the 1 cm; z, the lever arm along gravity, does
+  // not: only the floor's roll and pitch excite it, and the estimator says so (its sigma
+  // stays near the 0.2 m prior; README, "Online extrinsic calibration").
+  for (const KeyframeOutput* k : {&kp, &kl}) {
+    const Vec3 err = k->T_B_L.translation() - truth;
+    ASSERT_TRUE(k->T_B_L_sigma.allFinite());
+    EXPECT_LT(err.head<2>().norm(), 0.01);
+    for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(err(i)), 3.0 * k->T_B_L_sigma(3 + i)) << "axis " << i;
+    EXPECT_GT(k->T_B_L_sigma(5), 0.05);  // z not observed by this motion
+  }
+  // The links see the lever arm over ten times the rotation: x and y far better determined.
+  EXPECT_LT(kl.T_B_L_sigma(3), 0.3 * kp.T_B_L_sigma(3));
+  EXPECT_LT(kl.T_B_L_sigma(4), 0.3 * kp.T_B_L_sigma(4));
+  EXPECT_GT(linked.summary.long_baseline_factors, 200u);
+  EXPECT_EQ(plain.summary.long_baseline_factors, 0u);
 }
 
 // Beyond the paper: the wheel factor (on by default, odometry.wheel_factor) against the

@@ -1,7 +1,8 @@
 #pragma once
 /// LION's back-end: a fixed-lag smoother on Ceres over keyframe states {T_W_B, v_W, b_a,
 /// b_g} and one lidar-IMU extrinsic T_B_L for the window. Factors: IMU pre-integration
-/// between consecutive keyframes, relative lidar pose through T_B_L, optionally the wheel
+/// between consecutive keyframes, relative lidar pose through T_B_L (between consecutive
+/// keyframes, and optionally from an older keyframe of the window: LidarLink), optionally the wheel
 /// velocity of a keyframe (wheel_factor.h), the initial-state
 /// prior, the extrinsic prior, and the marginalization prior that keeps the information of
 /// keyframes older than the window (SmootherConfig::window).
@@ -49,9 +50,14 @@ class FixedLagSmoother {
   /// window. Bad input (not initialized, time not increasing, non-finite values) is
   /// rejected with ok = false and a message; the window is unchanged then.
   /// wheel: optionally, the body velocity the wheels measured at t (a WheelFactor).
+  /// links: relative lidar poses from older keyframes of the window to this one (same
+  /// factor as `lidar`, between those two keyframes); a link whose t_from is not a
+  /// keyframe of the window, or that is not finite, is ignored with a warning (counted in
+  /// SmootherResult::links_ignored).
   SmootherResult addKeyframe(double t, const Preintegration& preint,
                              const std::optional<LidarMeasurement>& lidar = std::nullopt,
-                             const std::optional<WheelVelocityMeasurement>& wheel = std::nullopt);
+                             const std::optional<WheelVelocityMeasurement>& wheel = std::nullopt,
+                             const std::vector<LidarLink>& links = {});
 
   /// The window's states, oldest first.
   std::vector<KeyframeEstimate> keyframes() const;
@@ -76,6 +82,8 @@ class FixedLagSmoother {
 
   void addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost, std::vector<double*> blocks,
                  std::unique_ptr<ceres::LossFunction> loss = nullptr);
+  /// Adds a lidar factor between `from` and `to`; false (and a warning) if not finite/symmetric.
+  bool addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t);
   BlockShape shapeOf(const double* block) const;
   SmootherResult solve();
   int shrinkWindow(int& prior_rank);
@@ -88,7 +96,8 @@ class FixedLagSmoother {
   std::deque<std::unique_ptr<Keyframe>> window_;
   double T_B_L_[7];
   std::vector<Factor> factors_;
-  bool dropped_any_ = false;  ///< SmootherConfig::marginalize == false and a state was dropped
+  bool dropped_any_ = false;
+  std::optional<double> last_extrinsic_covariance_t_;  ///< keyframe time of the last extrinsic covariance  ///< SmootherConfig::marginalize == false and a state was dropped
 };
 
 }  // namespace lion

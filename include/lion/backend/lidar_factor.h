@@ -21,6 +21,13 @@ struct LidarMeasurement {
   Mat6 information = Mat6::Identity();  ///< [rot; trans], e.g. the GICP Hessian
 };
 
+/// A relative lidar pose from an older keyframe of the window (at t_from) to the new
+/// keyframe: a long-baseline lidar factor (OdometryConfig::long_baseline_keyframes).
+struct LidarLink {
+  double t_from = 0.0;                  ///< time of the older keyframe [s] (exactly as added)
+  LidarMeasurement measurement;         ///< T_Lfrom_Lcurr and its information
+};
+
 /// Symmetric PSD square root S (S^T S = A) by eigen-decomposition; negative eigenvalues
 /// (numerical noise) are clamped to zero. Works for any size.
 Eigen::MatrixXd sqrtInformation(const Eigen::MatrixXd& A);

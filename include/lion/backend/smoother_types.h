@@ -42,10 +42,17 @@ struct SmootherResult {
   /// (as OdometryOutput::covariance); valid only when covariance_valid.
   Mat6 covariance = Mat6::Identity();
   bool covariance_valid = false;
+  /// Marginal covariance of the extrinsic T_B_L, tangent [phi; rho] (rotation right
+  /// perturbation; rho: translation in B), computed every extrinsics.covariance_interval
+  /// while estimate_online; valid only in the calls that computed it.
+  Mat6 extrinsic_covariance = Mat6::Identity();
+  bool extrinsic_covariance_valid = false;
   SolverReport solver;
   int window_size = 0;         ///< keyframes in the window after this call
   int marginalized = 0;        ///< keyframes marginalized (or dropped) in this call
   int prior_rank = 0;          ///< residual dimension of the marginalization prior
+  int links_added = 0;         ///< long-baseline lidar factors (LidarLink) added in this call
+  int links_ignored = 0;       ///< ... ignored (older keyframe not in the window, or not finite)
   double total_time_ms = 0.0;  ///< whole addKeyframe: solve, marginalization, covariance [ms]
 };
 

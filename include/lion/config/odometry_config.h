@@ -20,6 +20,16 @@ struct OdometryConfig : cfg::Section {
   /// Speeds above this are treated as divergence: the smoother is re-initialized [m/s].
   double max_speed = 20.0;
 
+  /// Long-baseline lidar factor (beyond the paper): every long_baseline_every-th keyframe
+  /// is also aligned with the keyframe long_baseline_keyframes before it (if still in the
+  /// smoother window), and that relative pose enters the smoother as a second lidar factor.
+  /// Over the longer baseline the robot turns and tilts more while GICP's error grows
+  /// little, so the extrinsic lever arm is far better observed (README, "Online extrinsic
+  /// calibration"). Off by default: on arch-coal-mine it costs accuracy (0.64 % against
+  /// 0.44 %) and doubles the time per scan. 0 or 1: off; must span less than smoother.window.
+  int long_baseline_keyframes = 0;
+  int long_baseline_every = 1;
+
   /// Beyond the paper (issue 6 §5), off by default: worse in the shaft and on the tunnel
   /// runs than the wheel factor alone (README, "Lidar slip").
   /// Degeneracy-aware lidar factor: translation directions
@@ -76,6 +86,8 @@ struct OdometryConfig : cfg::Section {
     v("max_guess_deviation_rotation", max_guess_deviation_rotation, cfg::positive());
     v("max_consecutive_lidar_failures", max_consecutive_lidar_failures, cfg::range(1, 100000));
     v("max_speed", max_speed, cfg::positive());
+    v("long_baseline_keyframes", long_baseline_keyframes, cfg::range(0, 1000));
+    v("long_baseline_every", long_baseline_every, cfg::range(1, 1000));
     v("degeneracy_aware", degeneracy_aware);
     v("degeneracy_ratio", degeneracy_ratio, cfg::atLeast(1.0));
     v("degenerate_weight", degenerate_weight, cfg::range(0.0, 1.0));

@@ -98,6 +98,11 @@ struct ExtrinsicsConfig : cfg::Section {
   bool estimate_online = false;
   double prior_sigma_translation = 0.2; ///< [m]
   double prior_sigma_rotation = 0.0873; ///< [rad] (5 deg)
+  /// With estimate_online: every this many seconds the smoother computes the extrinsic's
+  /// marginal covariance (about a Ceres covariance of one pose, ~2 ms), reported in
+  /// extrinsics.csv and the run summary: a direction whose sigma stays near its prior has
+  /// not been observed by the motion so far [s]; 0: never.
+  double covariance_interval = 1.0;
 
   template <class V>
   void visit(V& v) {
@@ -105,6 +110,7 @@ struct ExtrinsicsConfig : cfg::Section {
     v("estimate_online", estimate_online);
     v("prior_sigma_translation", prior_sigma_translation, cfg::positive());
     v("prior_sigma_rotation", prior_sigma_rotation, cfg::positive());
+    v("covariance_interval", covariance_interval, cfg::nonNegative());
   }
 };
 

@@ -2,6 +2,7 @@
 /// LION: the one entry point. Feed time-ordered sensor data with addImu / addLidar /
 /// addWheel; outputs arrive through the callbacks (IMU-rate odometry, smoothed keyframes,
 /// observability per scan, health). Used by `lion run`, the simulator stream and the ROS node.
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,8 @@ struct EstimatorSummary {
   std::size_t scans_degenerate = 0;  ///< lidar factors with degenerate directions removed (odometry.degeneracy_aware)
   std::size_t scans_standstill = 0;  ///< keyframes with the zero-velocity update (odometry.zero_velocity_update)
   std::size_t wheel_factors = 0;     ///< keyframes with a wheel factor (odometry.wheel_factor)
+  std::size_t long_baseline_factors = 0;  ///< long-baseline lidar factors (odometry.long_baseline_keyframes)
+  std::size_t long_baseline_rejected = 0; ///< ... whose GICP failed the checks of the scan-to-scan factor
   std::size_t wheel_factors_gated = 0;  ///< wheel factors skipped: wheels disagree with the IMU (odometry.wheel_gate_speed)
   std::size_t odometry_outputs = 0;
   double mean_frontend_ms = 0.0;
@@ -35,6 +38,10 @@ struct EstimatorSummary {
   HealthState final_state = HealthState::kInitializing;
   bool initialized = false;
   bool moving_start = false;        ///< initialization detected motion (best-effort gravity)
+  bool extrinsic_online = false;    ///< LION estimated T_B_L online (extrinsics.estimate_online)
+  Pose T_B_L = Pose::Identity();    ///< the final extrinsic estimate
+  /// Its sigmas [rotation rad; translation m] (KeyframeOutput::T_B_L_sigma; NaN: unknown).
+  Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 class Estimator {

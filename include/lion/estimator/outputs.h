@@ -2,6 +2,7 @@
 /// What the estimator emits besides the IMU-rate odometry (lion/core/types.h).
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "lion/core/types.h"
@@ -18,6 +19,10 @@ struct KeyframeOutput {
   Pose T_B_L = Pose::Identity();        ///< current extrinsic estimate
   bool lidar_used = false;              ///< a lidar factor was added for this keyframe
   bool standstill = false;              ///< zero-velocity update instead of scan matching (odometry.zero_velocity_update)
+  /// Standard deviations of T_B_L [rotation rad (right perturbation); translation m, in B]
+  /// from the latest extrinsic covariance (extrinsics.covariance_interval); NaN while the
+  /// extrinsic is fixed or before the first covariance.
+  Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 /// Observability of one scan (paper: kappa(A_tt)).
