@@ -54,8 +54,10 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
   health.state = HealthState::kInitializing;
   health.reason = "waiting for static IMU data";
   const int n = c.odometry.long_baseline_keyframes;
-  if (n > 1 && static_cast<double>(n) / c.lidar.rate >= c.smoother.window) {
-    spdlog::warn("odometry.long_baseline_keyframes {} at {} Hz spans {:.2f} s, not inside smoother.window {:.2f} s: "
+  // The older keyframe must still be in the window when the new one arrives, i.e. n - 1
+  // keyframes before the previous one.
+  if (n > 1 && static_cast<double>(n - 1) / c.lidar.rate >= c.smoother.window) {
+    spdlog::warn("odometry.long_baseline_keyframes {} at {} Hz reaches {:.2f} s back, beyond smoother.window {:.2f} s: "
                  "no long-baseline factor will be added",
                  n, c.lidar.rate, static_cast<double>(n) / c.lidar.rate, c.smoother.window);
   }

@@ -236,6 +236,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   const auto t_back = Clock::now();
   const SmootherResult res = smoother->addKeyframe(t_end, pre, lidar, velocity, links);
   summary.long_baseline_factors += static_cast<std::size_t>(res.links_added);
+  summary.long_baseline_rejected += static_cast<std::size_t>(res.links_ignored);
   const double backend_ms = msSince(t_back);
   frontend_ms_sum += frontend_ms;
   backend_ms_sum += backend_ms;
@@ -442,10 +443,9 @@ std::optional<LidarLink> Estimator::Impl::longBaselineLink(const PreprocessedClo
   const Pose guess = (*T_W_Bfrom * T_B_L).inverse() * (last_kf.state.T_W_B * T_B_L) * T_Lprev_Lcurr;
   const GicpResult r = gicp.align(*target, cloud, guess);
   std::string why;
-  const bool count = config.odometry.degeneracy_aware;
   const std::size_t degenerate_before = summary.scans_degenerate;
   std::optional<LidarMeasurement> m = lidarMeasurement(r, guess, cloud.size(), &why);
-  if (count) summary.scans_degenerate = degenerate_before;  // counted once per scan, by the scan-to-scan factor
+  summary.scans_degenerate = degenerate_before;  // counted once per scan, by the scan-to-scan factor
   if (!m) {
     spdlog::debug("long-baseline lidar factor from t={:.3f} rejected: {}", t_from, why);
     ++summary.long_baseline_rejected;

@@ -30,6 +30,7 @@ using StepCallback = std::function<void(double, const SmootherResult&)>;
 
 inline void runScenario(Scenario sc, FixedLagSmoother& smoother, const StepCallback& cb = {}) {
   std::mt19937 lidar_rng(sc.lidar_seed);
+  std::mt19937 link_rng(sc.lidar_seed + 1000);  // links: their own draws, the consecutive factors' stay the same
   smoother.initialize(sc.imu.traj.state(0.0), sc.initial_bias_guess, sc.prior);
   const int n = static_cast<int>(std::lround(sc.duration / sc.keyframe_dt));
   for (int k = 1; k <= n; ++k) {
@@ -41,7 +42,7 @@ inline void runScenario(Scenario sc, FixedLagSmoother& smoother, const StepCallb
     if (sc.link_keyframes > 1 && k > sc.link_keyframes) {
       const double tf = (k - sc.link_keyframes) * sc.keyframe_dt;
       links.push_back({tf, relativeLidar(sc.imu.traj, sc.T_B_L_true, tf, t1, sc.lidar_sigma_rot, sc.lidar_sigma_trans,
-                                         sc.lidar_noise ? &lidar_rng : nullptr)});
+                                         sc.lidar_noise ? &link_rng : nullptr)});
     }
     const SmootherResult r = smoother.addKeyframe(t1, pre, m, std::nullopt, links);
     if (cb) cb(t1, r);

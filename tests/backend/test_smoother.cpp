@@ -258,12 +258,14 @@ TEST(Smoother, LidarLinkFromOutsideTheWindowIsIgnored) {
   test::runScenario(sc, s);
   const Preintegration pre = sc.imu.preintegrate(1.0, 1.1, s.latest().bias);
   const LidarMeasurement m = test::relativeLidar(sc.imu.traj, sc.T_B_L_true, 1.0, 1.1, 1e-3, 2e-3, nullptr);
-  LidarMeasurement bad = m;
+  LidarMeasurement bad = test::relativeLidar(sc.imu.traj, sc.T_B_L_true, 0.5, 1.1, 1e-3, 2e-3, nullptr);
   bad.information(0, 0) = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<LidarLink> links{{-5.0, m}, {0.55, m}, {0.5, bad}};  // not a keyframe, not a keyframe time, not finite
+  const LidarMeasurement good = test::relativeLidar(sc.imu.traj, sc.T_B_L_true, 0.5, 1.1, 1e-3, 2e-3, nullptr);
+  // Before the window, between two keyframes (0.5 and 0.6), not finite, and one good one.
+  const std::vector<LidarLink> links{{-5.0, good}, {0.55, good}, {0.5, bad}, {0.5, good}};
   const SmootherResult r = s.addKeyframe(1.1, pre, m, std::nullopt, links);
   EXPECT_TRUE(r.ok) << r.message;
-  EXPECT_EQ(r.links_added, 0);
+  EXPECT_EQ(r.links_added, 1);
   EXPECT_EQ(r.links_ignored, 3);
 }
 

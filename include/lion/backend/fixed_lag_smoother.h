@@ -96,8 +96,10 @@ class FixedLagSmoother {
   std::deque<std::unique_ptr<Keyframe>> window_;
   double T_B_L_[7];
   std::vector<Factor> factors_;
-  bool dropped_any_ = false;
-  std::optional<double> last_extrinsic_covariance_t_;  ///< keyframe time of the last extrinsic covariance  ///< SmootherConfig::marginalize == false and a state was dropped
+  bool dropped_any_ = false;  ///< SmootherConfig::marginalize == false and a state was dropped
+  /// Keyframe time of the last extrinsic covariance attempt (a failed one is retried one
+  /// covariance_interval later, not at every keyframe).
+  std::optional<double> last_extrinsic_covariance_t_;
 };
 
 }  // namespace lion

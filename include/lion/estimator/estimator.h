@@ -30,7 +30,7 @@ struct EstimatorSummary {
   std::size_t scans_standstill = 0;  ///< keyframes with the zero-velocity update (odometry.zero_velocity_update)
   std::size_t wheel_factors = 0;     ///< keyframes with a wheel factor (odometry.wheel_factor)
   std::size_t long_baseline_factors = 0;  ///< long-baseline lidar factors (odometry.long_baseline_keyframes)
-  std::size_t long_baseline_rejected = 0; ///< ... whose GICP failed the checks of the scan-to-scan factor
+  std::size_t long_baseline_rejected = 0; ///< ... whose GICP failed the checks of the scan-to-scan factor (or the smoother ignored)
   std::size_t wheel_factors_gated = 0;  ///< wheel factors skipped: wheels disagree with the IMU (odometry.wheel_gate_speed)
   std::size_t odometry_outputs = 0;
   double mean_frontend_ms = 0.0;
