@@ -2,6 +2,9 @@
 
 #include "lion/eval/alignment.h"
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
 namespace lion {
 
 AteResult computeAte(const Association& association) {
@@ -24,6 +27,14 @@ AteResult computeAte(const Association& association) {
   }
   r.translation = computeErrorStats(et);
   r.rotation = computeErrorStats(er);
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : dst) mean += p;
+  mean /= static_cast<double>(dst.size());
+  Mat3 scatter = Mat3::Zero();
+  for (const Vec3& p : dst) scatter += (p - mean) * (p - mean).transpose();
+  const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(scatter).eigenvalues().cwiseMax(0.0);  // ascending
+  r.path_spread_ratio = ev(2) > 0.0 ? std::sqrt(ev(1) / ev(2)) : 0.0;
+  r.rotation_determined = r.path_spread_ratio >= kAteMinSpreadRatio;
   return r;
 }
 

@@ -48,6 +48,10 @@ std::string formatEvalTable(const EvalResult& r) {
   row(os, "translation mean / median / max",
       num(r.ate.translation.mean) + " / " + num(r.ate.translation.median) + " / " + num(r.ate.translation.max), "m");
   row(os, "rotation RMSE", num(r.ate.rotation.rmse), "rad");
+  if (!r.ate.rotation_determined) {
+    os << "  (the ground-truth path is nearly a straight line, spread ratio " << num(r.ate.path_spread_ratio, "%.4f")
+       << ": the alignment's rotation about it is not determined, so this rotation RMSE means little)\n";
+  }
   os << "RPE over " << num(r.rpe.delta, "%.2f") << " m of ground-truth path (" << r.rpe.translation.count
      << " pairs)\n";
   if (r.rpe.translation.count == 0) {
@@ -80,6 +84,8 @@ std::string evalResultToJson(const EvalResult& r) {
   statsJson(os, r.ate.translation);
   os << ", \"rotation_rad\": ";
   statsJson(os, r.ate.rotation);
+  os << ", \"rotation_determined\": " << (r.ate.rotation_determined ? "true" : "false")
+     << ", \"path_spread_ratio\": " << jnum(r.ate.path_spread_ratio);
   os << "},\n  \"rpe\": {\"delta_m\": " << jnum(r.rpe.delta) << ", \"translation_m\": ";
   statsJson(os, r.rpe.translation);
   os << ", \"rotation_rad\": ";

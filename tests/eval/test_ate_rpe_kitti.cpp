@@ -44,6 +44,26 @@ TEST(Ate, UmeyamaWithNoiseIsCloseAndBetterThanTruth) {
   EXPECT_THROW(alignUmeyamaSE3({Vec3::Zero(), Vec3::UnitX()}, {Vec3::Zero(), Vec3::UnitX()}), EvalError);
 }
 
+// A straight path: positions cannot fix the alignment's rotation about the line. The ATE
+// flags it (a circle does not), and the translation stays exact.
+TEST(Ate, FlagsAStraightPathWhoseRotationIsNotDetermined) {
+  Trajectory gt, est;
+  for (int i = 0; i < 200; ++i) {
+    const double t = 0.1 * i;
+    const Pose T_W_B = makePose(expSO3(Vec3(0.0, 0.0, 0.0)), Vec3(0.5 * t, 0.0, 0.0));
+    gt.push_back({t, T_W_B});
+    est.push_back({t, makePose(expSO3(Vec3(1e-3 * std::sin(t), 0.0, 0.0)), T_W_B.translation())});
+  }
+  const EvalResult line = evaluate(gt, est, EvalConfig{});
+  EXPECT_FALSE(line.ate.rotation_determined);
+  EXPECT_LT(line.ate.path_spread_ratio, 1e-6);
+  EXPECT_LT(line.ate.translation.rmse, 1e-9);
+  const Trajectory circle = testing::circle(300, 0.1, 7.0, 0.2);
+  const EvalResult round = evaluate(circle, circle, EvalConfig{});
+  EXPECT_TRUE(round.ate.rotation_determined);
+  EXPECT_GT(round.ate.path_spread_ratio, 0.5);
+}
+
 TEST(Alignment, Rigid2DRecoversYawAndShift) {
   std::vector<Vec3> src, dst;
   const double yaw = -0.7;
