@@ -286,39 +286,45 @@ SmootherResult FixedLagSmoother::solve() {
     res.message = "solver failed: " + summary.message;
   }
 
-  // The extrinsic's marginal covariance (extrinsics.covariance_interval): how well the
-  // motion so far has observed T_B_L, direction by direction.
+  // Covariances, from one ceres::Covariance: the latest pose's (smoother.compute_covariance)
+  // and, every extrinsics.covariance_interval, the extrinsic's (how well the motion so far
+  // has observed T_B_L, direction by direction).
   const double t_now = window_.back()->t;
-  if (extrinsics_config_.estimate_online && extrinsics_config_.covariance_interval > 0.0 && res.solver.usable &&
-      (!last_extrinsic_covariance_t_ || t_now - *last_extrinsic_covariance_t_ >= extrinsics_config_.covariance_interval - 1e-9)) {
-    last_extrinsic_covariance_t_ = t_now;
-    ceres::Covariance::Options copts;
-    copts.num_threads = config_.num_threads;
-    ceres::Covariance covariance(copts);
-    const std::vector<std::pair<const double*, const double*>> blocks{{T_B_L_, T_B_L_}};
-    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> C;
-    if (covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlockInTangentSpace(T_B_L_, T_B_L_, C.data())) {
-      res.extrinsic_covariance = Mat6(C);  // tangent [phi; rho]: rho is the translation in B
-      res.extrinsic_covariance_valid = res.extrinsic_covariance.allFinite();
-    } else {
-      spdlog::warn("FixedLagSmoother: covariance of the extrinsic could not be computed");
-    }
-  }
-  if (config_.compute_covariance && res.solver.usable) {
-    ceres::Covariance::Options copts;
-    copts.num_threads = config_.num_threads;
-    ceres::Covariance covariance(copts);
+  const bool want_pose = config_.compute_covariance && res.solver.usable;
+  const bool want_extrinsic =
+      extrinsics_config_.estimate_online && extrinsics_config_.covariance_interval > 0.0 && res.solver.usable &&
+      (!last_extrinsic_covariance_t_ || t_now - *last_extrinsic_covariance_t_ >= extrinsics_config_.covariance_interval - 1e-9);
+  if (want_pose || want_extrinsic) {
     double* pose = window_.back()->pose;
-    const std::vector<std::pair<const double*, const double*>> blocks{{pose, pose}};
+    std::vector<std::pair<const double*, const double*>> blocks;
+    if (want_pose) blocks.emplace_back(pose, pose);
+    if (want_extrinsic) {
+      blocks.emplace_back(T_B_L_, T_B_L_);
+      last_extrinsic_covariance_t_ = t_now;
+    }
+    ceres::Covariance::Options copts;
+    copts.num_threads = config_.num_threads;
+    ceres::Covariance covariance(copts);
+    const bool computed = covariance.Compute(blocks, &problem);
     Eigen::Matrix<double, 6, 6, Eigen::RowMajor> C;
-    if (covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlockInTangentSpace(pose, pose, C.data())) {
-      // Tangent translation is in W; the right perturbation's is in B: rho_B = R^T dt_W.
-      Mat6 A = Mat6::Identity();
-      A.bottomRightCorner<3, 3>() = paramsToPose(pose).linear().transpose();
-      res.covariance = A * Mat6(C) * A.transpose();
-      res.covariance_valid = res.covariance.allFinite();
-    } else {
-      spdlog::warn("FixedLagSmoother: covariance of the latest pose could not be computed");
+    if (want_pose) {
+      if (computed && covariance.GetCovarianceBlockInTangentSpace(pose, pose, C.data())) {
+        // Tangent translation is in W; the right perturbation's is in B: rho_B = R^T dt_W.
+        Mat6 A = Mat6::Identity();
+        A.bottomRightCorner<3, 3>() = paramsToPose(pose).linear().transpose();
+        res.covariance = A * Mat6(C) * A.transpose();
+        res.covariance_valid = res.covariance.allFinite();
+      } else {
+        spdlog::warn("FixedLagSmoother: covariance of the latest pose could not be computed");
+      }
+    }
+    if (want_extrinsic) {
+      if (computed && covariance.GetCovarianceBlockInTangentSpace(T_B_L_, T_B_L_, C.data())) {
+        res.extrinsic_covariance = Mat6(C);  // tangent [phi; rho]: rho is the translation in B
+        res.extrinsic_covariance_valid = res.extrinsic_covariance.allFinite();
+      } else {
+        spdlog::warn("FixedLagSmoother: covariance of the extrinsic could not be computed");
+      }
     }
   }
   res.latest = latest();

@@ -102,9 +102,13 @@ struct Estimator::Impl {
   /// through the smoothed window and T_Lprev_Lcurr; nullopt when not due, not available or rejected.
   std::optional<LidarLink> longBaselineLink(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr);
   /// A GICP result as a lidar measurement, or the reason it is rejected (inliers, deviation
-  /// from the guess, non-finite Hessian; odometry.* checks); degeneracy-aware if configured.
+  /// from the guess, non-finite Hessian; odometry.* checks); degeneracy-aware if configured
+  /// (*degenerate_removed, if given, set when directions were removed).
   std::optional<LidarMeasurement> lidarMeasurement(const GicpResult& r, const Pose& guess, std::size_t source_size,
-                                                   std::string* reject_reason);
+                                                   std::string* reject_reason, bool* degenerate_removed) const;
+  /// (Re)starts the smoother window at x and resets what refers to the old window (the
+  /// slip gate's reference, the keyframe clouds, last_kf).
+  void startWindow(const NavState& x, const ImuBias& bias);
   /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
   bool standstillWithin(double a, double b) const;
   // estimator_output.cpp

@@ -132,11 +132,8 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     NavState x0 = pre.predict(init_state, init_bias, g_W);
     x0.t = t_end;
     PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
-    smoother->initialize(x0, init_bias);
-    wheel_ref.reset();
-    last_kf = smoother->latest();
+    startWindow(x0, init_bias);
     prev_cloud = pp.cloud;
-    keyframe_clouds.clear();
     if (pp.cloud && !pp.cloud->empty()) keyframe_clouds.emplace_back(t_end, pp.cloud);
     prev_kf_time = t_end;
     have_keyframe = true;
@@ -197,7 +194,9 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     ++summary.scans_standstill;
   } else if (have_scan && have_prev) {
     const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
-    lidar = lidarMeasurement(r, guess, pp.cloud->size(), &reject_reason);
+    bool degenerate_removed = false;
+    lidar = lidarMeasurement(r, guess, pp.cloud->size(), &reject_reason, &degenerate_removed);
+    if (degenerate_removed) ++summary.scans_degenerate;
   } else {
     reject_reason = "empty scan after preprocessing";
   }
@@ -250,15 +249,12 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
     NavState x = predicted;
     x.t = t_end;
     if (x.v_W.norm() > config.odometry.max_speed) x.v_W.setZero();
-    smoother->initialize(x, last_kf.bias);
-    wheel_ref.reset();
-    keyframe_clouds.clear();
+    startWindow(x, last_kf.bias);
     if (config.extrinsics.estimate_online) {
       spdlog::warn("the online extrinsic restarts from its prior (extrinsics.T_B_L)");
       T_B_L = smoother->extrinsic();
       T_B_L_sigma.setConstant(std::numeric_limits<double>::quiet_NaN());
     }
-    last_kf = smoother->latest();
     updateHealth(t_end, "smoother re-initialized", HealthState::kError);
   } else {
     last_kf = res.latest;
@@ -397,8 +393,16 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
   updateHealth(t_end, used || first ? "" : "GICP rejected: constant-velocity/IMU guess used", out.health);
 }
 
+void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias) {
+  smoother->initialize(x, bias);
+  wheel_ref.reset();
+  keyframe_clouds.clear();
+  last_kf = smoother->latest();
+}
+
 std::optional<LidarMeasurement> Estimator::Impl::lidarMeasurement(const GicpResult& r, const Pose& guess,
-                                                                  std::size_t source_size, std::string* reject_reason) {
+                                                                  std::size_t source_size, std::string* reject_reason,
+                                                                  bool* degenerate_removed) const {
   const Vec6 dev = boxMinus(guess, r.T_target_source);
   const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, source_size));
   if (static_cast<int>(r.num_inliers) < config.odometry.min_inliers || ratio < config.odometry.min_inlier_ratio) {
@@ -422,7 +426,7 @@ std::optional<LidarMeasurement> Estimator::Impl::lidarMeasurement(const GicpResu
         removeDegenerateInformation(m.information, config.odometry.degeneracy_ratio, config.odometry.degenerate_weight);
     if (!dr.degenerate_directions.empty()) {
       m.information = dr.information;
-      ++summary.scans_degenerate;
+      if (degenerate_removed) *degenerate_removed = true;
     }
   }
   return m;
@@ -443,9 +447,7 @@ std::optional<LidarLink> Estimator::Impl::longBaselineLink(const PreprocessedClo
   const Pose guess = (*T_W_Bfrom * T_B_L).inverse() * (last_kf.state.T_W_B * T_B_L) * T_Lprev_Lcurr;
   const GicpResult r = gicp.align(*target, cloud, guess);
   std::string why;
-  const std::size_t degenerate_before = summary.scans_degenerate;
-  std::optional<LidarMeasurement> m = lidarMeasurement(r, guess, cloud.size(), &why);
-  summary.scans_degenerate = degenerate_before;  // counted once per scan, by the scan-to-scan factor
+  const std::optional<LidarMeasurement> m = lidarMeasurement(r, guess, cloud.size(), &why, nullptr);
   if (!m) {
     spdlog::debug("long-baseline lidar factor from t={:.3f} rejected: {}", t_from, why);
     ++summary.long_baseline_rejected;
