@@ -28,19 +28,20 @@ include(cmake/LionModule.cmake)
 
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/lion/version.h @ONLY)
 
-# ---- modules (one library per module of DESIGN.md) ------------------------------
+# ---- modules (one library per module; docs/architecture.md) ----------------------
 # lion_module(NAME DEPS ...): sources are src/NAME/*.cpp, headers include/lion/NAME/.
 lion_module(core    DEPS Eigen3::Eigen)
 lion_module(config  DEPS lion_core yaml-cpp)
 lion_module(io      DEPS lion_core lion_config lion_ros_msgs)
-lion_module(imu     DEPS lion_core)
-lion_module(lidar   DEPS lion_core lion_config lion_io TBB::tbb)
+lion_module(imu     DEPS lion_core lion_config)
+lion_module(lidar   DEPS lion_core lion_config TBB::tbb)
 lion_module(backend DEPS lion_core lion_config lion_imu Ceres::ceres)
 lion_module(estimator DEPS lion_core lion_config lion_imu lion_lidar lion_backend)
 lion_module(baselines DEPS lion_core lion_config lion_imu lion_lidar)
-lion_module(eval    DEPS lion_core lion_io lion_baselines)
+lion_module(eval    DEPS lion_core lion_io)
 lion_module(hero    DEPS lion_core lion_config lion_estimator lion_baselines)
 lion_module(sim     DEPS lion_core lion_config lion_io embree)
+lion_write_module_deps()
 
 # ---- the lion CLI ------------------------------------------------------------------
 file(GLOB LION_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/lion/*.cpp)
@@ -88,6 +89,10 @@ if(LION_BUILD_TESTS)
   else()
     set(LION_ROS_TEST_ARGS --skip "lion_node was not built (roscpp not found at configure time)")
   endif()
+  # The include directions of the architecture (cmake/CheckModuleIncludes.cmake).
+  add_test(NAME architecture_include_directions
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DDEPS_FILE=${CMAKE_BINARY_DIR}/module_deps.cmake
+                   -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake)
   add_test(NAME ros_node_live
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/ros/ros_node_test.py ${LION_ROS_TEST_ARGS}
                    --work ${CMAKE_BINARY_DIR}/ros_node_test)

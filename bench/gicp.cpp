@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <vector>
 
@@ -153,6 +154,10 @@ void BM_Observability(benchmark::State& state) {
 BENCHMARK(BM_Observability)->Unit(benchmark::kMicrosecond);
 
 void BM_RealPair(benchmark::State& state) {
+  if (!std::filesystem::exists(LION_SHARED_DIR "/data/gicp_pair/target.ply")) {
+    state.SkipWithError("shared data not found: " LION_SHARED_DIR "/data/gicp_pair (the workspace's ../shared is absent)");
+    return;
+  }
   static const lion::LidarScan tgt = lion::readPointCloudFile(LION_SHARED_DIR "/data/gicp_pair/target.ply");
   static const lion::LidarScan src = lion::readPointCloudFile(LION_SHARED_DIR "/data/gicp_pair/source.ply");
   const Fixture& f = fixture();

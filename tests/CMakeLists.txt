@@ -1,7 +1,12 @@
 include(GoogleTest)
 # One test executable per module: tests/<module>/*.cpp -> test_<module>.
 # Tests find shared data through LION_SHARED_DIR and the repo through LION_SOURCE_DIR.
-get_filename_component(LION_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+get_filename_component(LION_SHARED_DIR_DEFAULT ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+set(LION_SHARED_DIR ${LION_SHARED_DIR_DEFAULT} CACHE PATH "The workspace's shared data (tests that need it skip where it is absent)")
+# Test-only dependencies: what a module's tests need beyond the module itself (the
+# module's library does not depend on them; cmake/CheckModuleIncludes.cmake checks that).
+set(LION_TEST_DEPS_lidar lion_io)               # test_real_pair reads the real scan pair (PLY)
+set(LION_TEST_DEPS_baselines lion_io lion_eval) # test_wio_husky: the real Husky bag, GPS track
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   if(NOT IS_DIRECTORY ${dir})
@@ -16,7 +21,7 @@ foreach(dir ${test_dirs})
   # tests build without the rest of the tree; directories named after no module link all.
   string(REGEX REPLACE "_.*" "" lib ${mod})
   if(TARGET lion_${lib})
-    set(test_libs lion_${lib})
+    set(test_libs lion_${lib} ${LION_TEST_DEPS_${lib}})
   else()
     set(test_libs ${LION_ALL_MODULES})
   endif()

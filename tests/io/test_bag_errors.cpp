@@ -14,6 +14,7 @@
 #include "io_test_util.h"
 #include "lion/io/bag_reader.h"
 #include "lion/io/bag_writer.h"
+#include "common/shared_data.h"
 
 namespace lion {
 namespace {
@@ -87,6 +88,7 @@ TEST(BagErrors, NotABag) {
 }
 
 TEST(BagErrors, TruncatedCompressedBag) {
+  LION_REQUIRE_SHARED_FILE(kHusky);
   const std::vector<char> bytes = readBytes(kHusky);
   ASSERT_GT(bytes.size(), 1000000u);
   for (double fraction : {0.0005, 0.3, 0.7, 0.9999}) {
@@ -115,6 +117,7 @@ TEST(BagErrors, TruncatedUncompressedBag) {
 }
 
 TEST(BagErrors, CorruptedCompressedChunk) {
+  LION_REQUIRE_SHARED_FILE(kHusky);
   std::vector<char> bytes = readBytes(kHusky);
   for (std::size_t at : {bytes.size() / 3, bytes.size() / 2}) {
     std::vector<char> bad = bytes;
@@ -157,6 +160,7 @@ TEST(BagErrors, CorruptedUncompressedBagNeverCrashes) {
 }
 
 TEST(BagErrors, MissingTopic) {
+  LION_REQUIRE_SHARED_FILE(kHusky);
   BagReaderOptions o = huskyTopics();
   o.lidar_topic = "/velodyne_points";
   o.require_all_topics = true;
@@ -171,6 +175,7 @@ TEST(BagErrors, MissingTopic) {
 }
 
 TEST(BagErrors, WrongTypeOnTopic) {
+  LION_REQUIRE_SHARED_FILE(kHusky);
   BagReaderOptions o = huskyTopics();
   o.imu_topic = "/husky_velocity_controller/odom";
   o.wheel_topic = "";
@@ -218,12 +223,14 @@ TEST(BagErrors, InconsistentCloudInBag) {
 }
 
 TEST(BagErrors, SameTopicForTwoSensors) {
+  LION_REQUIRE_SHARED_FILE(kHusky);
   BagReaderOptions o = huskyTopics();
   o.wheel_topic = o.imu_topic;
   EXPECT_NE(readError(kHusky, o).find("configured for two sensors"), std::string::npos);
 }
 
 TEST(LionInfo, GoodAndBadBags) {
+  LION_REQUIRE_SHARED_FILE(kHusky);
   ASSERT_TRUE(std::filesystem::exists(LION_CLI)) << "build the `lion` target first: " << LION_CLI;
   const std::string cli = LION_CLI;
   test::CommandResult r = test::runCommand(cli + " info '" + kHusky + "' 2>&1");

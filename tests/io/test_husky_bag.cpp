@@ -6,6 +6,7 @@
 
 #include "io_test_util.h"
 #include "lion/io/bag_reader.h"
+#include "common/shared_data.h"
 
 namespace lion {
 namespace {
@@ -15,6 +16,7 @@ constexpr const char* kImu = "/imu/data";
 constexpr const char* kOdom = "/husky_velocity_controller/odom";
 
 TEST(HuskyBag, ReaderCountsAndStrictOrder) {
+  LION_REQUIRE_SHARED_FILE(kBag);
   BagReaderOptions o;
   o.imu_topic = kImu;
   o.wheel_topic = kOdom;
@@ -54,6 +56,7 @@ TEST(HuskyBag, ReaderCountsAndStrictOrder) {
 }
 
 TEST(HuskyBag, SummaryMatchesStockRosbagInfo) {
+  LION_REQUIRE_SHARED_FILE(kBag);
   const test::RosbagInfo info = test::rosbagInfo(kBag);
   ASSERT_TRUE(info.ok) << info.raw;
   const BagSummary s = summarizeBag(kBag);

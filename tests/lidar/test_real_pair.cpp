@@ -9,6 +9,7 @@
 #include "lion/lidar/gicp.h"
 #include "lion/lidar/observability.h"
 #include "lion/lidar/preprocess.h"
+#include "common/shared_data.h"
 
 namespace lion {
 namespace {
@@ -28,6 +29,7 @@ Pose readReference() {
 }
 
 TEST(RealPair, AlignsFromIdentityToTheReference) {
+  LION_REQUIRE_SHARED_FILE(kDir + "target.ply");
   const LidarScan target_scan = readPointCloudFile(kDir + "target.ply");
   const LidarScan source_scan = readPointCloudFile(kDir + "source.ply");
   EXPECT_EQ(source_scan.points.size(), 69792u);

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "lion/core/se3.h"
+#include "common/shared_data.h"
 
 namespace lion {
 namespace {
@@ -33,6 +34,7 @@ bool cliExists() {
 }
 
 TEST(CliAlign, RealPairFromIdentity) {
+  LION_REQUIRE_SHARED_FILE(kDir + "target.ply");
   if (!cliExists()) GTEST_SKIP() << "lion CLI not built at " << LION_CLI;
   int status = -1;
   const std::string out = run(std::string(LION_CLI) + " align " + kDir + "target.ply " + kDir + "source.ply", &status);
@@ -56,6 +58,7 @@ TEST(CliAlign, RealPairFromIdentity) {
 }
 
 TEST(CliAlign, MalformedInputFailsCleanly) {
+  LION_REQUIRE_SHARED_FILE(kDir + "target.ply");
   if (!cliExists()) GTEST_SKIP() << "lion CLI not built at " << LION_CLI;
   const std::string bad = testing::TempDir() + "lion_cli_bad.ply";
   std::ofstream(bad) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n";

@@ -12,6 +12,7 @@
 #include "lion/eval/position_track.h"
 #include "lion/io/bag_reader.h"
 #include "lion/io/navsat.h"
+#include "common/shared_data.h"
 
 namespace lion {
 namespace {
@@ -90,12 +91,17 @@ TEST(NavSat, EnuOfKnownPoints) {
   const Vec3 e = enu.toEnu(42.3758, -71.1474 + 1e-4, 7.0);
   EXPECT_NEAR(e.x(), 11.1 * std::cos(42.3758 * M_PI / 180.0), 0.1);
   EXPECT_NEAR(enu.toEnu(42.3758, -71.1474, 17.0).z(), 10.0, 1e-6);
-  EXPECT_THROW(readNavSatFixes(kBag, "/imu/data"), BagError);
-  EXPECT_THROW(readNavSatFixes(kBag, "/no_such_topic"), BagError);
   EXPECT_THROW(readNavSatFixes("/nonexistent.bag"), BagError);
 }
 
+TEST(NavSat, WrongTopicOfARealBagIsAnError) {
+  LION_REQUIRE_SHARED_FILE(kBag);
+  EXPECT_THROW(readNavSatFixes(kBag, "/imu/data"), BagError);
+  EXPECT_THROW(readNavSatFixes(kBag, "/no_such_topic"), BagError);
+}
+
 TEST(WioHusky, DriftAgainstGpsStaysWithinTheMeasuredBound) {
+  LION_REQUIRE_SHARED_FILE(kBag);
   const std::vector<NavSatFix> fixes = readNavSatFixes(kBag, "/fix");
   ASSERT_EQ(fixes.size(), 989u);  // as `rosbag info`
   const std::vector<StampedPosition> gps = fixesToEnu(fixes);

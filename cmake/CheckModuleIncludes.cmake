@@ -1,0 +1,40 @@
+# The include directions of the architecture (docs/architecture.md), run as a test:
+#   cmake -DSOURCE_DIR=<repo> -DDEPS_FILE=<build>/module_deps.cmake -P cmake/CheckModuleIncludes.cmake
+# 1. A module's sources (src/NAME/, include/lion/NAME/) include lion/<other>/ headers only
+#    of modules it depends on in CMake (module_deps.cmake, from lion_module(... DEPS ...)).
+# 2. The estimation core never reaches out: core, config, imu, lidar and backend include
+#    nothing of io, sim, eval or the apps, whatever their CMake dependencies say.
+# Fails listing every violation as file:line.
+cmake_minimum_required(VERSION 3.22)
+include(${DEPS_FILE})
+set(core_modules core config imu lidar backend)
+set(outer_modules io sim eval)
+set(violations "")
+foreach(m ${LION_MODULES})
+  file(GLOB_RECURSE files ${SOURCE_DIR}/src/${m}/*.cpp ${SOURCE_DIR}/src/${m}/*.h ${SOURCE_DIR}/include/lion/${m}/*.h)
+  foreach(f ${files})
+    file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]")
+    foreach(line ${lines})
+      file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+      if(line MATCHES "#[ \t]*include[ \t]*[\"<]lion/([a-z_0-9]+)/")
+        set(inc ${CMAKE_MATCH_1})
+        if(NOT inc IN_LIST LION_ALLOWED_${m})
+          list(APPEND violations "${rel}: module '${m}' includes lion/${inc}/ but does not depend on lion_${inc} (${line})")
+        endif()
+        if(m IN_LIST core_modules AND inc IN_LIST outer_modules)
+          list(APPEND violations "${rel}: the estimation core ('${m}') must not include lion/${inc}/ (${line})")
+        endif()
+      elseif(m IN_LIST core_modules AND line MATCHES "#[ \t]*include[ \t]*\"(apps/|lion_node/|run_writer|command\\.h|sim_method_run)")
+        list(APPEND violations "${rel}: the estimation core ('${m}') must not include the apps (${line})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(violations)
+  list(REMOVE_DUPLICATES violations)
+  list(LENGTH violations n)
+  string(REPLACE ";" "\n  " text "${violations}")
+  message(FATAL_ERROR "${n} include(s) against the module dependencies:\n  ${text}")
+endif()
+list(LENGTH LION_MODULES n)
+message(STATUS "include directions: ${n} modules checked, no violation")
