@@ -28,7 +28,7 @@ include(cmake/LionModule.cmake)
 
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/lion/version.h @ONLY)
 
-# ---- modules (one library per module of DESIGN.md) ------------------------------
+# ---- modules (one library per module of docs/architecture.md) -------------------
 # lion_module(NAME DEPS ...): sources are src/NAME/*.cpp, headers include/lion/NAME/.
 lion_module(core    DEPS Eigen3::Eigen)
 lion_module(config  DEPS lion_core yaml-cpp)
@@ -58,7 +58,7 @@ if(LION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# ---- lion_node: LION as a ROS1 node (apps/lion_node, README "ROS node") ----------------
+# ---- lion_node: LION as a ROS1 node (apps/lion_node, docs/modules/apps.md) --------------
 # The ROS-free parts (reorder buffer, keyframe cloud) are a library that tests/ros links
 # whether or not roscpp is there; the node itself is built when roscpp is found.
 add_library(lion_node_core STATIC apps/lion_node/reorder_buffer.cpp apps/lion_node/keyframe_cloud.cpp)

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
-<!-- LION as a ROS1 node: see the README section "ROS node" for the commands (roscore,
+<!-- LION as a ROS1 node: see docs/modules/apps.md for the commands (roscore,
      roslaunch of this file with config:=FILE, rosbag play with the clock option). The
      node is found as pkg "lion" through ROS_PACKAGE_PATH=<build>/ros (made by CMake).
-     (XML comments cannot hold two dashes, so the full command lines are in the README.) -->
+     (XML comments cannot hold two dashes, so the full command lines are in docs/modules/apps.md.) -->
 <launch>
   <arg name="config" default="" doc="YAML config, the file `lion run --config` takes (empty: built-in defaults)"/>
   <arg name="method" default="lion" doc="lion | scan-to-scan | hero (LION and WIO under the supervisor)"/>

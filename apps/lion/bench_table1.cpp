@@ -181,7 +181,7 @@ bool runTable1(const Table1Options& o) {
   // The table in the paper's layout, ours beside the paper's.
   std::ostringstream md, csv;
   md << "# Table 1 on the simulated Tunnel runs" << (o.quick ? " (quick: shortened runs)" : "") << "\n\n";
-  md << "Each cell: ours / [paper]. t(m): position RMSE, t(%): drift, R(rad): attitude RMSE (DESIGN.md).\n\n";
+  md << "Each cell: ours / [paper]. t(m): position RMSE, t(%): drift, R(rad): attitude RMSE (docs/modules/eval.md).\n\n";
   md << "| Algorithm |";
   for (const auto& s : specs) {
     const Cell& any = cells[{static_cast<std::size_t>(&s - specs.data()), o.methods.front()}];

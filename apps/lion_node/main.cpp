@@ -1,4 +1,4 @@
-// lion_node: LION as a ROS1 node (see lion_node.h and README "ROS node").
+// lion_node: LION as a ROS1 node (see lion_node.h and docs/modules/apps.md).
 #include <ros/ros.h>
 
 #include <exception>

@@ -92,7 +92,7 @@ TEST(PaperMetrics, KnownAttitudeDrift) {
 }
 
 TEST(PaperMetrics, PaperTableCheck) {
-  // DESIGN.md's check of t(%): Track A Run 1, 56.92 m over 685 m is 8.31 %.
+  // The check of t(%) in docs/modules/eval.md: Track A Run 1, 56.92 m over 685 m is 8.31 %.
   const Trajectory gt = testing::straightLine(686, 1.0, 1.0);  // 685 m
   Trajectory est = gt;
   for (auto& p : est) p.T.translation().y() += (p.t > gt.front().t ? 56.92 : 0.0);

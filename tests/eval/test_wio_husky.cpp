@@ -121,7 +121,7 @@ TEST(WioHusky, DriftAgainstGpsStaysWithinTheMeasuredBound) {
     for (const auto& g : gps) out << g.t << ' ' << g.p.x() << ' ' << g.p.y() << ' ' << g.p.z() << '\n';
   }
   EXPECT_GT(wio.path_length, 250.0);
-  // Bounds: the measured numbers (README, WIO section) with some margin. Measured: GPS path
+  // Bounds: the measured numbers (docs/experiments/2026-12-13-wio.md) with some margin. Measured: GPS path
   // 345 m; WIO RMSE 6.65 m (1.9 %), final 17.9 m (5.2 %), max 18.0 m; wheel-only dead
   // reckoning RMSE 9.6 m (2.8 %), final 17.2 m (5.0 %). (Before the heading-known lock and
   // the standstill-only wheel yaw rate: RMSE 12.2 m, final 12.4 m, max 19.1 m.)

@@ -1,6 +1,6 @@
 // The scenario worlds constrain translation as the paper's places do: kappa of
 // A_tt = sum n n^T over the surface normals a VLP-16 sweep sees (mesh normals, an
-// estimator-independent geometric check; docs/readme/worlds.md has the estimator's values).
+// estimator-independent geometric check; docs/experiments/2026-12-13-observability.md has the estimator's values).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

@@ -210,8 +210,8 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
   // sigma (0.049, 0.057, 0.184) m; with links (-0.0015, 0.1043, 0.0507), sigma (0.009,
   // 0.010, 0.083) m. x and y meet the issue's 1 cm; z, the lever arm along gravity, does
   // not: only the floor's roll and pitch excite it, and the estimator says so (its sigma
-  // stays near the 0.2 m prior without links and at 8 cm with them; README, "Online
-  // extrinsic calibration").
+  // stays near the 0.2 m prior without links and at 8 cm with them;
+  // docs/experiments/2026-12-13-online-extrinsic.md).
   EXPECT_LT((kp.T_B_L.translation() - truth).norm(), 0.04);
   EXPECT_LT((kl.T_B_L.translation() - truth).norm(), 0.08);
   for (const KeyframeOutput* k : {&kp, &kl}) {

@@ -24,14 +24,14 @@ struct OdometryConfig : cfg::Section {
   /// is also aligned with the keyframe long_baseline_keyframes before it (if still in the
   /// smoother window), and that relative pose enters the smoother as a second lidar factor.
   /// Over the longer baseline the robot turns and tilts more while GICP's error grows
-  /// little, so the extrinsic lever arm is far better observed (README, "Online extrinsic
-  /// calibration"). Off by default: on arch-coal-mine it costs accuracy (0.64 % against
+  /// little, so the extrinsic lever arm is far better observed
+  /// (docs/experiments/2026-12-13-online-extrinsic.md). Off by default: on arch-coal-mine it costs accuracy (0.64 % against
   /// 0.44 %) and doubles the time per scan. 0 or 1: off; must span less than smoother.window.
   int long_baseline_keyframes = 0;
   int long_baseline_every = 1;
 
   /// Beyond the paper (issue 6 §5), off by default: worse in the shaft and on the tunnel
-  /// runs than the wheel factor alone (README, "Lidar slip").
+  /// runs than the wheel factor alone (docs/experiments/2026-12-13-lidar-slip.md).
   /// Degeneracy-aware lidar factor: translation directions
   /// of the GICP information with lambda_max / lambda > degeneracy_ratio (rotation
   /// eliminated) keep only degenerate_weight of their information (0: removed), so the
@@ -44,7 +44,7 @@ struct OdometryConfig : cfg::Section {
   /// over wheel_window around the keyframe time; zero lateral and vertical speed), wheel
   /// frame wio.T_B_wheel (lion/backend/wheel_factor.h). The loose forward sigma lets the
   /// lidar and IMU lead where they observe the motion and the wheels fill in where the
-  /// scene does not (README, "Lidar slip": measured against 0.05 and 0.2-1.0 m/s).
+  /// scene does not (docs/experiments/2026-12-13-lidar-slip.md: measured against 0.05 and 0.2-1.0 m/s).
   bool wheel_factor = true;
   /// Only on keyframes whose scan is degenerate (kappa above observability.kappa_threshold).
   bool wheel_factor_only_degenerate = false;

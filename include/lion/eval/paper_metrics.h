@@ -1,5 +1,5 @@
 #pragma once
-/// The paper's Table 1 metrics (DESIGN.md, "Evaluation definitions"):
+/// The paper's Table 1 metrics (docs/modules/eval.md, "Metrics"):
 ///  - t(m): RMSE of the position error, the estimate re-expressed so that its first
 ///    associated pose equals the ground truth's (T_est' = T_gt0 T_est0^-1 T_est), no
 ///    further alignment;

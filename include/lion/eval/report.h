@@ -1,6 +1,6 @@
 #pragma once
 /// `lion report DIR`: one self-contained HTML page (inline SVG, no network) with the
-/// paper's figures remade on a directory of runs (README "lion report"):
+/// paper's figures remade on a directory of runs (docs/modules/eval.md):
 ///  - loadReportData() reads the ground truth, the true extrinsic (calibration YAML) and
 ///    every method directory (odometry.tum, and optionally observability.csv,
 ///    extrinsics.csv, switches.csv) and evaluates each method (evaluate());
