@@ -5,7 +5,7 @@
 # the tile edge, 8 m from the centre (16 m tiles; 10 m stubs of 20 m tiles measure kappa ~3,
 # 20 m S1 cross tunnels ~1.3: isotropic).
 name: arch-coal-mine
-description: straight coal-mine shaft (70 m) into a 4-way intersection and on through it
+description: straight coal-mine shaft into a 4-way intersection at x = 80 m and on through it (117.5 m end wall to end wall)
 duration: 180
 world:
   kind: tiles
