@@ -24,8 +24,8 @@ struct OdometryConfig : cfg::Section {
   /// is also aligned with the keyframe long_baseline_keyframes before it (if still in the
   /// smoother window), and that relative pose enters the smoother as a second lidar factor.
   /// Over the longer baseline the robot turns and tilts more while GICP's error grows
-  /// little, so the extrinsic lever arm is far better observed
-  /// (docs/experiments/2026-12-13-online-extrinsic.md). Off by default: on arch-coal-mine it costs accuracy (0.64 % against
+  /// little, so the extrinsic lever arm is far better observed (docs/experiments/
+  /// 2026-12-13-online-extrinsic.md). Off by default: on arch-coal-mine it costs accuracy (0.64 % against
   /// 0.44 %) and doubles the time per scan. 0 or 1: off; must span less than smoother.window.
   int long_baseline_keyframes = 0;
   int long_baseline_every = 1;
