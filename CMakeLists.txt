@@ -59,7 +59,7 @@ if(LION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# ---- lion_node: LION as a ROS1 node (apps/lion_node, README "ROS node") ----------------
+# ---- lion_node: LION as a ROS1 node (apps/lion_node, docs/modules/apps.md) --------------
 # The ROS-free parts (reorder buffer, keyframe cloud) are a library that tests/ros links
 # whether or not roscpp is there; the node itself is built when roscpp is found.
 add_library(lion_node_core STATIC apps/lion_node/reorder_buffer.cpp apps/lion_node/keyframe_cloud.cpp)
