@@ -40,6 +40,7 @@ lion_module(estimator DEPS lion_core lion_config lion_imu lion_lidar lion_backen
 lion_module(baselines DEPS lion_core lion_config lion_imu lion_lidar)
 lion_module(eval    DEPS lion_core lion_io lion_baselines)
 lion_module(hero    DEPS lion_core lion_config lion_estimator lion_baselines)
+lion_module(pipeline DEPS lion_core lion_config lion_estimator lion_baselines lion_hero)
 lion_module(sim     DEPS lion_core lion_config lion_io embree)
 
 # ---- the lion CLI ------------------------------------------------------------------
@@ -59,11 +60,12 @@ if(LION_BUILD_BENCH)
 endif()
 
 # ---- lion_node: LION as a ROS1 node (apps/lion_node, README "ROS node") ----------------
-# The ROS-free parts (reorder buffer, keyframe cloud) are a library that tests/ros links
+# The ROS-free parts (reorder buffer, live input, keyframe cloud) are a library that tests/ros links
 # whether or not roscpp is there; the node itself is built when roscpp is found.
-add_library(lion_node_core STATIC apps/lion_node/reorder_buffer.cpp apps/lion_node/keyframe_cloud.cpp)
+add_library(lion_node_core STATIC apps/lion_node/reorder_buffer.cpp apps/lion_node/live_input.cpp
+                                  apps/lion_node/keyframe_cloud.cpp)
 target_include_directories(lion_node_core PUBLIC ${CMAKE_SOURCE_DIR}/apps/lion_node)
-target_link_libraries(lion_node_core PUBLIC lion_io lion_lidar lion_estimator)
+target_link_libraries(lion_node_core PUBLIC lion_core lion_lidar lion_estimator)
 lion_warnings(lion_node_core)
 if(TARGET lion_roscpp)
   add_executable(lion_node apps/lion_node/main.cpp apps/lion_node/lion_node.cpp apps/lion_node/node_settings.cpp
@@ -81,6 +83,9 @@ endif()
 if(LION_BUILD_TESTS)
   if(TARGET test_ros)
     target_link_libraries(test_ros PRIVATE lion_node_core)
+  endif()
+  if(TARGET test_pipeline)
+    target_link_libraries(test_pipeline PRIVATE lion_sim)  # simulated input for the pipelines
   endif()
   # A real roscore + lion_node + rosbag play/record (tests/ros/ros_node_test.py).
   if(TARGET lion_node)

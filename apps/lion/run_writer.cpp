@@ -17,12 +17,13 @@ std::string csvField(std::string s) {
 }
 }  // namespace
 
-RunWriter::RunWriter(const std::string& dir, bool estimator_files) : dir_(dir) {
+RunWriter::RunWriter(const std::string& dir, PipelineMethod method) : dir_(dir), method_(method) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
   odometry_ = open("odometry.tum", "# t tx ty tz qx qy qz qw  (IMU body B in W, IMU rate)");
-  if (!estimator_files) return;
+  if (emitsSwitches(method)) switches_ = open("switches.csv", "t,from,to,reason");
+  if (!emitsKeyframes(method)) return;
   keyframes_ = open("keyframes.tum", "# t tx ty tz qx qy qz qw  (smoothed keyframes, IMU body B in W)");
   observability_ = open("observability.csv",
                         "t,kappa,lambda_min,lambda_mid,lambda_max,"
@@ -81,12 +82,30 @@ void RunWriter::health(const HealthOutput& h) {
   health_ << buf << csvField(h.reason) << '\n';
 }
 
-void RunWriter::enableSwitches() { switches_ = open("switches.csv", "t,from,to,reason"); }
-
-void RunWriter::switchEvent(double t, const std::string& from, const std::string& to, const std::string& reason) {
+void RunWriter::switchEvent(const hero::SwitchRecord& r) {
   char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.9f,", t);
-  switches_ << buf << csvField(from.empty() ? "none" : from) << ',' << csvField(to) << ',' << csvField(reason) << '\n';
+  std::snprintf(buf, sizeof(buf), "%.9f,", r.t);
+  switches_ << buf << csvField(r.from.empty() ? "none" : r.from) << ',' << csvField(r.to) << ',' << csvField(r.reason)
+            << '\n';
+}
+
+PipelineSinks RunWriter::sinks() {
+  PipelineSinks s;
+  s.on_odometry = [this](const OdometryOutput& o) { odometry(o); };
+  if (emitsKeyframes(method_)) {
+    s.on_keyframe = [this](const KeyframeOutput& k) { keyframe(k); };
+    s.on_observability = [this](const ObservabilityOutput& o) { observability(o); };
+    s.on_health = [this](const HealthOutput& h) { health(h); };
+  }
+  if (emitsSwitches(method_)) s.on_switch = [this](const hero::SwitchRecord& r) { switchEvent(r); };
+  return s;
+}
+
+std::string RunWriter::fileList() const {
+  const std::string estimator = "keyframes.tum observability.csv extrinsics.csv states.csv health.csv";
+  if (emitsSwitches(method_)) return "odometry.tum (supervised) switches.csv " + estimator + " (LION)";
+  if (emitsKeyframes(method_)) return "odometry.tum " + estimator;
+  return "odometry.tum";
 }
 
 void RunWriter::close() {

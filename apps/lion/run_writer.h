@@ -9,17 +9,21 @@
 
 #include "lion/core/types.h"
 #include "lion/estimator/outputs.h"
+#include "lion/pipeline/pipeline.h"
 
 namespace lion::cli {
 
 class RunWriter {
  public:
-  /// Creates DIR (and parents) and opens the files; throws std::runtime_error.
-  /// estimator_files: false for methods without keyframes (wio): odometry.tum only.
-  explicit RunWriter(const std::string& dir, bool estimator_files = true);
-  /// Also write switches.csv (t,from,to,reason).
-  void enableSwitches();
-  void switchEvent(double t, const std::string& from, const std::string& to, const std::string& reason);
+  /// Creates DIR (and parents) and opens the files of what the method emits
+  /// (emitsKeyframes, emitsSwitches); throws std::runtime_error.
+  RunWriter(const std::string& dir, PipelineMethod method);
+  /// Sinks that write every output of a pipeline to these files.
+  PipelineSinks sinks();
+  /// The files written, for the run summary.
+  std::string fileList() const;
+
+  void switchEvent(const hero::SwitchRecord& r);
   void odometry(const OdometryOutput& o);
   void keyframe(const KeyframeOutput& k);
   void observability(const ObservabilityOutput& o);
@@ -31,6 +35,7 @@ class RunWriter {
  private:
   std::ofstream open(const std::string& name, const std::string& header);
   std::string dir_;
+  PipelineMethod method_;
   std::ofstream odometry_, keyframes_, observability_, extrinsics_, states_, health_, switches_;
   std::size_t odometry_lines_ = 0;
 };

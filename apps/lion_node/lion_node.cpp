@@ -1,4 +1,4 @@
-// lion_node: subscribers -> reorder buffer -> worker thread -> Estimator -> publishers.
+// lion_node: subscribers -> reorder buffer -> worker thread -> pipeline -> publishers.
 #include "lion_node.h"
 
 #include <cstdio>
@@ -8,6 +8,9 @@
 
 #include <algorithm>
 
+#include "lion/io/bag_reader.h"  // bagReaderOptionsFromConfig: the cloud decoding options
+#include "lion/pipeline/factory.h"
+#include "lion/pipeline/feed.h"
 #include "ros_outputs.h"
 
 namespace lion::node {
@@ -24,6 +27,13 @@ KeyframeCloudOptions cloudOptions(const NodeSettings& s) {
 
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+LiveInputOptions inputOptions(const NodeSettings& s) {
+  LiveInputOptions o;
+  o.reorder = s.reorder;
+  o.idle_flush = s.idle_flush;
+  return o;
+}
+
 }  // namespace
 
 LionNode::LionNode(ros::NodeHandle nh, ros::NodeHandle pnh, NodeSettings settings)
@@ -31,30 +41,22 @@ LionNode::LionNode(ros::NodeHandle nh, ros::NodeHandle pnh, NodeSettings setting
       nh_(nh),
       pnh_(pnh),
       decoder_(bagReaderOptionsFromConfig(settings_.config).cloud),
-      buffer_(settings_.reorder),
+      input_(inputOptions(settings_)),
       cloud_(cloudOptions(settings_)) {
-  EstimatorCallbacks cb;
-  cb.on_odometry = [this](const OdometryOutput& o) { publishOdometry(o); };
-  cb.on_keyframe = [this](const KeyframeOutput& k) { publishKeyframe(k); };
-  cb.on_health = [this](const HealthOutput& h) { onHealth(h); };
-  if (settings_.supervisor) {
-    hero::HeroCallbacks hc;
-    hc.lion = cb;
-    hc.lion.on_odometry = nullptr;  // the supervised stream is published instead
-    hc.on_odometry = [this](const hero::SupervisedOutput& o) { publishOdometry(o.odometry); };
-    hc.on_switch = [this](const hero::SwitchRecord& r) {
-      if (!r.from.empty()) ++switches_;
-      active_source_ = r.to;
-      char buf[64];
-      std::snprintf(buf, sizeof(buf), "%.3f ", r.t);
-      last_switch_ = buf + (r.from.empty() ? std::string("none") : r.from) + " -> " + r.to + ": " + r.reason;
-      ROS_WARN("lion_node supervisor: %s", last_switch_.c_str());
-      publishHealth();
-    };
-    hero_ = std::make_unique<hero::HeroRunner>(settings_.config, hc);
-  } else {
-    estimator_ = std::make_unique<Estimator>(settings_.config, settings_.method, cb);
-  }
+  PipelineSinks sinks;
+  sinks.on_odometry = [this](const OdometryOutput& o) { publishOdometry(o); };
+  sinks.on_keyframe = [this](const KeyframeOutput& k) { publishKeyframe(k); };
+  sinks.on_health = [this](const HealthOutput& h) { onHealth(h); };
+  sinks.on_switch = [this](const hero::SwitchRecord& r) {
+    if (!r.from.empty()) ++switches_;
+    active_source_ = r.to;
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.3f ", r.t);
+    last_switch_ = buf + (r.from.empty() ? std::string("none") : r.from) + " -> " + r.to + ": " + r.reason;
+    ROS_WARN("lion_node supervisor: %s", last_switch_.c_str());
+    publishHealth();
+  };
+  pipeline_ = makePipeline(settings_.method, settings_.config, std::move(sinks));
   path_.header.frame_id = settings_.odom_frame;
 
   odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odometry", 400);
@@ -86,8 +88,7 @@ LionNode::LionNode(ros::NodeHandle nh, ros::NodeHandle pnh, NodeSettings setting
 }
 
 LionNode::~LionNode() {
-  stop_ = true;
-  cv_.notify_all();
+  input_.stop();
   if (worker_.joinable()) worker_.join();
 }
 
@@ -98,7 +99,7 @@ void LionNode::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   s.kind = SensorMessage::Kind::kImu;
   s.t = stampSeconds(msg->header.stamp, ros::Time::now());
   s.imu = imuFromMsg(*msg, s.t);
-  push(std::move(s));
+  input_.push(std::move(s));
 }
 
 void LionNode::onWheel(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -106,7 +107,7 @@ void LionNode::onWheel(const nav_msgs::Odometry::ConstPtr& msg) {
   s.kind = SensorMessage::Kind::kWheel;
   s.t = stampSeconds(msg->header.stamp, ros::Time::now());
   s.wheel = wheelFromMsg(*msg, s.t, settings_.config.wheel.speed_noise, settings_.config.wheel.yaw_rate_noise);
-  push(std::move(s));
+  input_.push(std::move(s));
 }
 
 void LionNode::onLidar(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -120,62 +121,31 @@ void LionNode::onLidar(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   } catch (const std::exception& e) {
     ROS_WARN_THROTTLE(5.0, "lion_node: cloud on %s at %.3f s cannot be decoded (scan skipped): %s",
                       settings_.config.lidar.topic.c_str(), s.t, e.what());
-    std::lock_guard<std::mutex> lock(mutex_);
     ++decode_errors_;
     return;
   }
-  push(std::move(s));
-}
-
-void LionNode::push(SensorMessage msg) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    buffer_.push(std::move(msg));
-    last_input_ = WallClock::now();
-    any_input_ = true;
-  }
-  cv_.notify_one();
+  input_.push(std::move(s));
 }
 
 // ---- worker side -------------------------------------------------------------------
 
 void LionNode::run() {
-  const auto idle_flush = std::chrono::duration<double>(settings_.idle_flush);
-  while (!stop_) {
-    SensorMessage msg;
-    bool got = false;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return stop_ || buffer_.queued() > 0; });
-      if (stop_) break;
-      // No input for a while (end of a bag, a stalled driver): release what is held.
-      if (buffer_.queued() == 0 && buffer_.held() > 0 && WallClock::now() - last_input_ > idle_flush) buffer_.flush();
-      got = buffer_.pop(msg);
-    }
-    if (got) process(msg);
+  input_.on_poll = [this] {
     if (WallClock::now() - last_health_ >= std::chrono::duration<double>(settings_.health_period)) publishHealth();
-  }
-}
-
-void LionNode::process(const SensorMessage& msg) {
-  latest_stamp_ = std::max(latest_stamp_, msg.t);
-  try {
-    switch (msg.kind) {
-      case SensorMessage::Kind::kImu:
-        if (hero_) hero_->addImu(msg.imu); else estimator_->addImu(msg.imu);
-        break;
-      case SensorMessage::Kind::kLidar:
-        if (cloud_pub_.getNumSubscribers() > 0) cloud_.addScan(msg.lidar);
-        if (hero_) hero_->addLidar(msg.lidar); else estimator_->addLidar(msg.lidar);
-        break;
-      case SensorMessage::Kind::kWheel:
-        if (hero_) hero_->addWheel(msg.wheel); else estimator_->addWheel(msg.wheel);
-        break;
-    }
-  } catch (const std::exception& e) {
+  };
+  FeedOptions fo;
+  fo.finish = false;  // the input ends on shutdown
+  fo.on_message = [this](const SensorMessage& msg) { onMessage(msg); };
+  fo.on_error = [this](const SensorMessage& msg, const std::exception& e) {
     ++estimator_exceptions_;
     ROS_ERROR_THROTTLE(5.0, "lion_node: estimator failed on a message at %.3f s: %s", msg.t, e.what());
-  }
+  };
+  feed(input_, *pipeline_, fo);
+}
+
+void LionNode::onMessage(const SensorMessage& msg) {
+  latest_stamp_ = std::max(latest_stamp_, msg.t);
+  if (msg.kind == SensorMessage::Kind::kLidar && cloud_pub_.getNumSubscribers() > 0) cloud_.addScan(msg.lidar);
 }
 
 void LionNode::publishOdometry(const OdometryOutput& o) {
@@ -210,27 +180,13 @@ void LionNode::onHealth(const HealthOutput& h) {
 }
 
 void LionNode::publishHealth() {
-  ReorderStats st;
-  std::size_t held = 0, queued = 0, queued_scans = 0, decode_errors = 0;
-  bool any_input = false;
-  WallClock::time_point last_input;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    st = buffer_.stats();
-    held = buffer_.held();
-    queued = buffer_.queued();
-    queued_scans = buffer_.queuedScans();
-    decode_errors = decode_errors_;
-    any_input = any_input_;
-    last_input = last_input_;
-  }
+  const LiveInputState input = input_.state();
+  const ReorderStats& st = input.stats;
+  const std::size_t decode_errors = decode_errors_;
   const auto now = WallClock::now();
   const double period = std::max(1e-3, seconds(now - last_period_time_));
-  HealthOutput h = health_;  // the last one LION reported (the supervisor may run without LION)
-  if (estimator_) h = estimator_->health();
-  if (hero_) {
-    if (const auto lh = hero_->lionHealth()) h = *lh;
-  }
+  HealthOutput h = health_;  // the last one reported (the supervisor may run without LION)
+  if (const auto ph = pipeline_->health()) h = *ph;
   last_published_state_ = h.state;
 
   diagnostic_msgs::DiagnosticArray arr;
@@ -244,8 +200,8 @@ void LionNode::publishHealth() {
   addValue(est, "state", std::string(toString(h.state)));
   addValue(est, "method", std::string(toString(settings_.method)));
   addValue(est, "active_source", activeSource());
-  addValue(est, "supervisor", std::string(hero_ ? "on" : "off"));
-  if (hero_) {
+  addValue(est, "supervisor", std::string(supervised() ? "on" : "off"));
+  if (supervised()) {
     addValue(est, "switches", switches_);
     addValue(est, "last_switch", last_switch_);
   }
@@ -278,8 +234,8 @@ void LionNode::publishHealth() {
   if (new_overload > 0) problems += "estimator behind: " + std::to_string(new_overload) + " lidar scans skipped; ";
   if (new_out_of_order > 0) problems += std::to_string(new_out_of_order) + " out-of-order messages dropped; ";
   if (new_decode > 0) problems += std::to_string(new_decode) + " undecodable clouds; ";
-  const double input_age = any_input ? seconds(now - last_input) : -1.0;
-  if (!any_input) problems += "no sensor data yet; ";
+  const double input_age = input.any_input ? seconds(now - input.last_input) : -1.0;
+  if (!input.any_input) problems += "no sensor data yet; ";
   else if (input_age > settings_.stale_input) problems += "no sensor data for " + std::to_string(input_age) + " s; ";
   in.level = problems.empty() ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
   in.message = problems.empty() ? "OK" : problems.substr(0, problems.size() - 2);
@@ -295,9 +251,9 @@ void LionNode::publishHealth() {
                                   std::to_string(settings_.reorder.max_queued_scans) + "; IMU and wheel never");
   addValue(in, "forced_releases", st.forced_releases);
   addValue(in, "decode_errors", decode_errors);
-  addValue(in, "held", held);
-  addValue(in, "queued", queued);
-  addValue(in, "queued_scans", queued_scans);
+  addValue(in, "held", input.held);
+  addValue(in, "queued", input.queued);
+  addValue(in, "queued_scans", input.queued_scans);
   addValue(in, "max_queued_seen", st.max_queued_seen);
   addValue(in, "reorder_window", settings_.reorder.window);
   addValue(in, "input_age", input_age);

@@ -1,7 +1,8 @@
 #pragma once
 /// lion_node: LION on live ROS1 topics. Subscriber callbacks convert the messages
-/// (lion/io/ros_convert.h) into the reordering buffer; one worker thread drains it into
-/// lion::Estimator and publishes what the estimator emits:
+/// (lion/io/ros_convert.h) into the reordering buffer (LiveInput); one worker thread feeds
+/// it (lion/pipeline/feed.h) into the pipeline of ~method (lion, scan-to-scan, wio, hero)
+/// and publishes what the pipeline emits:
 ///   ~odometry  nav_msgs/Odometry at IMU rate (pose covariance from the estimator)
 ///   /tf        odom_frame -> base_frame (tf2_msgs/TFMessage, as tf2_ros would send it)
 ///   ~keyframes nav_msgs/Path of the smoothed keyframe poses
@@ -16,17 +17,14 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <thread>
 
 #include "keyframe_cloud.h"
-#include "lion/estimator/estimator.h"
-#include "lion/hero/hero_runner.h"
 #include "lion/io/ros_convert.h"
+#include "lion/pipeline/pipeline.h"
+#include "live_input.h"
 #include "node_settings.h"
-#include "reorder_buffer.h"
 
 namespace lion::node {
 
@@ -44,18 +42,18 @@ class LionNode {
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
   void onLidar(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void onWheel(const nav_msgs::Odometry::ConstPtr& msg);
-  void push(SensorMessage msg);
 
-  // Estimator side (worker thread).
+  // Pipeline side (worker thread).
   void run();
-  void process(const SensorMessage& msg);
+  void onMessage(const SensorMessage& msg);
   void publishOdometry(const OdometryOutput& o);
   void publishKeyframe(const KeyframeOutput& k);
   void onHealth(const HealthOutput& h);
   void publishHealth();
+  bool supervised() const { return settings_.method == PipelineMethod::kHero; }
   /// The odometry source on the output: the supervisor's active source with ~method hero,
-  /// else the estimator's method.
-  std::string activeSource() const { return hero_ ? active_source_ : std::string(toString(settings_.method)); }
+  /// else the method.
+  std::string activeSource() const { return supervised() ? active_source_ : std::string(toString(settings_.method)); }
 
   NodeSettings settings_;
   ros::NodeHandle nh_, pnh_;
@@ -63,18 +61,12 @@ class LionNode {
   ros::Publisher odom_pub_, tf_pub_, path_pub_, cloud_pub_, health_pub_;
 
   CloudDecoder decoder_;                 ///< spinner thread only
-  std::size_t decode_errors_ = 0;        ///< guarded by mutex_
+  std::atomic<std::size_t> decode_errors_{0};
 
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  ReorderBuffer buffer_;                 ///< guarded by mutex_
-  WallClock::time_point last_input_;     ///< guarded by mutex_
-  bool any_input_ = false;               ///< guarded by mutex_
-  std::atomic<bool> stop_{false};
+  LiveInput input_;
 
   // Worker-thread state.
-  std::unique_ptr<Estimator> estimator_;      ///< without the supervisor
-  std::unique_ptr<hero::HeroRunner> hero_;    ///< ~method hero
+  std::unique_ptr<OdometryPipeline> pipeline_;
   std::string active_source_ = "none";
   std::size_t switches_ = 0;
   std::string last_switch_;

@@ -86,10 +86,9 @@ NodeSettings loadNodeSettings(const ros::NodeHandle& pnh) {
   }
   validateConfig(s.config);
 
-  std::string method = s.supervisor ? "hero" : toString(s.method);
+  std::string method = toString(s.method);
   pnh.param<std::string>("method", method, method);
-  s.supervisor = method == "hero";
-  s.method = s.supervisor ? EstimatorMethod::kLion : parseEstimatorMethod(method);
+  s.method = parsePipelineMethod(method);
   param(pnh, "odom_frame", s.odom_frame);
   param(pnh, "base_frame", s.base_frame);
   param(pnh, "publish_tf", s.publish_tf);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lion/config/lion_config.h"
-#include "lion/estimator/estimator.h"
+#include "lion/pipeline/pipeline.h"
 #include "reorder_buffer.h"
 
 namespace lion::node {
@@ -17,8 +17,8 @@ namespace lion::node {
 struct NodeSettings {
   std::string config_path;              ///< "" = built-in defaults
   LionConfig config;
-  EstimatorMethod method = EstimatorMethod::kLion;
-  bool supervisor = false;   ///< ~method hero: LION and WIO under the HeRO supervisor (hero section)
+  /// ~method: lion | scan-to-scan | wio | hero (LION and WIO under the HeRO supervisor, hero section).
+  PipelineMethod method = PipelineMethod::kLion;
   std::string odom_frame = "odom";      ///< W
   std::string base_frame = "base_link"; ///< B, the IMU body (the estimator's pose is T_W_B)
   bool publish_tf = true;

@@ -23,7 +23,7 @@
 #include <deque>
 #include <vector>
 
-#include "lion/io/bag_reader.h"
+#include "lion/core/sensor_message.h"
 
 namespace lion::node {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lion/hero/hero_runner.h"
+#include "lion/hero/supervisor.h"
 #include "sim_run.h"
 
 namespace lion::test {
@@ -26,14 +26,14 @@ HeroSimRun runHeroOnSimulation(const sim::Scenario& scenario, double duration, c
   LionConfig config = sim::calibrationConfig(simulator);
   if (tweak) tweak(config);
   HeroSimRun run;
-  hero::HeroCallbacks cb;
-  cb.on_odometry = [&](const hero::SupervisedOutput& o) {
+  PipelineSinks sinks;
+  sinks.on_supervised = [&](const hero::SupervisedOutput& o) {
     run.outputs.push_back(o);
     run.out.push_back({o.odometry.t, o.odometry.T_W_B});
   };
-  cb.on_switch = [&](const hero::SwitchRecord& r) { run.switches.push_back(r); };
-  hero::HeroRunner hero(config, cb);
-  streamSimulation(simulator, hero, mutate, run.gt, run.imu_sent);
+  sinks.on_switch = [&](const hero::SwitchRecord& r) { run.switches.push_back(r); };
+  const auto hero = makePipeline(PipelineMethod::kHero, config, sinks);
+  run.imu_sent = streamSimulation(simulator, *hero, mutate, run.gt).imu.messages;
   return run;
 }
 

@@ -19,7 +19,7 @@ const sim::Scenario& mine() {
 }
 
 TEST(LionSim, TracksGroundTruthAtImuRate) {
-  const SimRun run = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion);
+  const SimRun run = runOnSimulation(mine(), kDuration, PipelineMethod::kLion);
   ASSERT_TRUE(run.summary.initialized);
   EXPECT_FALSE(run.summary.moving_start);
   // One output per IMU sample after initialization (1 s of static data).
@@ -42,8 +42,8 @@ TEST(LionSim, TracksGroundTruthAtImuRate) {
 }
 
 TEST(LionSim, ScanToScanRunsAndLionHoldsAttitudeBetter) {
-  const SimRun s2s = runOnSimulation(mine(), kDuration, EstimatorMethod::kScanToScan);
-  const SimRun lion = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion);
+  const SimRun s2s = runOnSimulation(mine(), kDuration, PipelineMethod::kScanToScan);
+  const SimRun lion = runOnSimulation(mine(), kDuration, PipelineMethod::kLion);
   const EvalResult es = evaluateRun(s2s.gt, s2s.odometry);
   const EvalResult el = evaluateRun(lion.gt, lion.odometry);
   std::printf("scan-to-scan t(%%) %.2f R %.4f | LION t(%%) %.2f R %.4f\n", es.paper.t_percent, es.paper.R_rad,
@@ -57,8 +57,8 @@ TEST(LionSim, ScanToScanRunsAndLionHoldsAttitudeBetter) {
 }
 
 TEST(LionSim, Deterministic) {
-  const SimRun a = runOnSimulation(mine(), 8.0, EstimatorMethod::kLion);
-  const SimRun b = runOnSimulation(mine(), 8.0, EstimatorMethod::kLion);
+  const SimRun a = runOnSimulation(mine(), 8.0, PipelineMethod::kLion);
+  const SimRun b = runOnSimulation(mine(), 8.0, PipelineMethod::kLion);
   ASSERT_EQ(a.odometry.size(), b.odometry.size());
   for (std::size_t i = 0; i < a.odometry.size(); ++i) {
     ASSERT_EQ(a.odometry[i].t, b.odometry[i].t);
@@ -94,7 +94,7 @@ TEST(LionSim, RecoversFromBadInput) {
     }
     return true;
   };
-  SimRun run = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion, {}, faults);
+  SimRun run = runOnSimulation(mine(), kDuration, PipelineMethod::kLion, {}, faults);
   ASSERT_TRUE(run.summary.initialized);
   EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "empty lidar scan"));
   EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "lidar gap"));
@@ -186,7 +186,7 @@ namespace {
 TEST(LionSim, CalibratesTheExtrinsicOnline) {
   const sim::Scenario cal = loadTestScenario("calibration");
   auto calibrate = [&](int long_baseline_keyframes) {
-    return runOnSimulation(cal, 27.0, EstimatorMethod::kLion, [&](LionConfig& c) {
+    return runOnSimulation(cal, 27.0, PipelineMethod::kLion, [&](LionConfig& c) {
       c.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
       c.extrinsics.estimate_online = true;
       c.odometry.long_baseline_keyframes = long_baseline_keyframes;
@@ -233,9 +233,9 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
 // the variant with the wheel factor on degenerate scans only.
 TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
   const sim::Scenario& m = mine();
-  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
-  const SimRun wheel = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
-  const SimRun gated = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
+  const SimRun plain = runOnSimulation(m, 40.0, PipelineMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
+  const SimRun wheel = runOnSimulation(m, 40.0, PipelineMethod::kLion);
+  const SimRun gated = runOnSimulation(m, 40.0, PipelineMethod::kLion, [](LionConfig& c) {
     c.odometry.wheel_factor_only_degenerate = true;
   });
   const EvalResult ep = evaluateRun(plain.gt, plain.odometry);
@@ -276,8 +276,8 @@ TEST(LionSim, WheelGateSkipsASlipPatch) {
     }
     return true;
   };
-  const SimRun gated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, {}, slip);
-  const SimRun ungated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_gate_speed = 0.0; }, slip);
+  const SimRun gated = runOnSimulation(m, 30.0, PipelineMethod::kLion, {}, slip);
+  const SimRun ungated = runOnSimulation(m, 30.0, PipelineMethod::kLion, [](LionConfig& c) { c.odometry.wheel_gate_speed = 0.0; }, slip);
   const EvalResult eg = evaluateRun(gated.gt, gated.odometry);
   const EvalResult eu = evaluateRun(ungated.gt, ungated.odometry);
   std::printf("injected slip: gate 0.2 m/s final %.3f m (%zu wheel factors skipped) | no gate %.3f m\n",
@@ -329,8 +329,8 @@ TEST(LionSim, ZeroVelocityUpdateHoldsThePoseDuringAStop) {
   // Lidar-inertial (no wheel factor): the zero-velocity update against scan matching alone.
   // (With the default wheel factor the wheels' zero speed also holds the stop: measured
   // without the update 2.4 cm, 1.22 mrad.)
-  const SimRun on = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
-  const SimRun off = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) {
+  const SimRun on = runOnSimulation(s, duration, PipelineMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
+  const SimRun off = runOnSimulation(s, duration, PipelineMethod::kLion, [](LionConfig& c) {
     c.odometry.zero_velocity_update = false;
     c.odometry.wheel_factor = false;
   });

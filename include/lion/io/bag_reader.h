@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "lion/core/sensor_message.h"
 #include "lion/core/types.h"
 #include "lion/io/pointcloud2.h"
 
@@ -40,16 +41,6 @@ struct LionConfig;
 /// Topics, time field, range crop, azimuth sweep and wheel noise from the config.
 BagReaderOptions bagReaderOptionsFromConfig(const LionConfig& config);
 
-/// One message of the stream.
-struct SensorMessage {
-  enum class Kind : std::uint8_t { kImu, kLidar, kWheel };
-  Kind kind = Kind::kImu;
-  double t = 0.0;                            ///< stamp used for ordering [s]
-  ImuSample imu;
-  LidarScan lidar;
-  WheelSample wheel;
-};
-
 /// Counts of what was read, per topic, and problems met on the way.
 struct BagReadStats {
   std::map<std::string, std::size_t> messages;   ///< per topic
@@ -59,17 +50,18 @@ struct BagReadStats {
   std::size_t dropped_late = 0;                  ///< older than the reorder window could fix
 };
 
-class BagReader {
+/// The bag as a MessageSource (lion/core/sensor_message.h).
+class BagReader : public MessageSource {
  public:
   /// Opens the bag; throws BagError (missing file, corrupt bag, wrong type on a topic).
   BagReader(const std::string& path, BagReaderOptions options);
-  ~BagReader();
+  ~BagReader() override;
   BagReader(const BagReader&) = delete;
   BagReader& operator=(const BagReader&) = delete;
 
   /// Next message in time order; false at the end. Throws BagError on a corrupt chunk or
   /// a message that cannot be decoded (names topic and problem).
-  bool next(SensorMessage& out);
+  bool next(SensorMessage& out) override;
 
   const BagReadStats& stats() const;
   /// The layout detected on the lidar topic (after the first cloud has been decoded).
