@@ -1,10 +1,9 @@
 #pragma once
 /// One method (lion | scan-to-scan | wio | hero) on a simulated scenario, streamed in
-/// process (no bag on disk), writing the files of `lion run` into a directory and timing
-/// the pipeline: the wall time of every call that processed a scan (deskew, downsampling,
-/// covariances, GICP, smoother, marginalization, plus the lidar hand-in of that scan) and
-/// of every IMU call that only produced an IMU-rate output (file writing excluded). Used
-/// by `lion bench`.
+/// process (no bag on disk: sim::SimulatorSource into feed()), writing the files of
+/// `lion run` into a directory and timing the pipeline with TimedPipeline
+/// (lion/pipeline/timed_pipeline.h): the wall time of every call that processed a scan
+/// and of every other IMU call, file writing excluded. Used by `lion bench`.
 #include <string>
 #include <utility>
 #include <vector>
