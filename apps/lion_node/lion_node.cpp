@@ -204,7 +204,7 @@ void LionNode::onHealth(const HealthOutput& h) {
   health_ = h;
   have_health_ = true;
   if (h.state == HealthState::kError) ++error_events_;
-  if (h.reason == "smoother re-initialized") ++smoother_resets_;
+  if (h.event == HealthEvent::kSmootherReinitialized) ++smoother_resets_;
   // State changes go out at once; the periodic report carries the rest.
   if (h.state != last_published_state_) publishHealth();
 }

@@ -48,19 +48,17 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),
       wheel_guard("wheel", 0.5),
       gicp(c.gicp),
+      lidar_acceptance(c.odometry),
+      standstill(c.odometry, c.smoother.lidar_covariance_scale),
+      wheel_aiding(c.odometry, c.wio.T_B_wheel.toPose(), c.wio.wheel_speed_scale),
+      long_baseline(c.odometry, c.lidar.rate, c.smoother.window),
       T_B_L(c.extrinsics.T_B_L.toPose()),
       propagator(propagatorOptions(c)) {
   imu_noise = imuNoiseFromConfig(c.imu);
+  if (m == EstimatorMethod::kScanToScan) scan_to_scan = std::make_unique<ScanToScanOdometry>(config);
   health.state = HealthState::kInitializing;
-  health.reason = "waiting for static IMU data";
-  const int n = c.odometry.long_baseline_keyframes;
-  // The older keyframe must still be in the window when the new one arrives, i.e. n - 1
-  // keyframes before the previous one.
-  if (n > 1 && static_cast<double>(n - 1) / c.lidar.rate >= c.smoother.window) {
-    spdlog::warn("odometry.long_baseline_keyframes {} at {} Hz reaches {:.2f} s back, beyond smoother.window {:.2f} s: "
-                 "no long-baseline factor will be added",
-                 n, c.lidar.rate, static_cast<double>(n) / c.lidar.rate, c.smoother.window);
-  }
+  health.event = HealthEvent::kWaitingForImu;
+  health.reason = healthReason(health.event);
 }
 
 Estimator::Estimator(const LionConfig& config, EstimatorMethod method, EstimatorCallbacks callbacks)
@@ -73,9 +71,9 @@ void Estimator::addImu(const ImuSample& s) {
   if (d.imu_guard.check(s.t, isFinite(s)) != InputVerdict::kAccept) return;
   const double sat_a = d.config.imu.accel_saturation, sat_w = d.config.imu.gyro_saturation;
   if (s.acc_B.cwiseAbs().maxCoeff() >= sat_a || s.omega_B.cwiseAbs().maxCoeff() >= sat_w) {
-    d.updateHealth(s.t, "IMU saturated", HealthState::kWarn);
+    d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuSaturated);
   }
-  if (d.imu_guard.stats().in_gap) d.updateHealth(s.t, "IMU gap", HealthState::kWarn);
+  if (d.imu_guard.stats().in_gap) d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuGap);
   d.imu.push(s);
   ++d.summary.imu_samples;
   if (!d.initialized) {
@@ -91,21 +89,23 @@ void Estimator::addLidar(const LidarScan& scan) {
   const bool valid = !scan.points.empty();
   const InputVerdict v = d.lidar_guard.check(scan.stamp, valid);
   if (v != InputVerdict::kAccept) {
-    if (v == InputVerdict::kInvalid) d.updateHealth(scan.stamp, "empty lidar scan", HealthState::kWarn);
+    if (v == InputVerdict::kInvalid) d.updateHealth(scan.stamp, HealthState::kWarn, HealthEvent::kEmptyLidarScan);
     return;
   }
   ++d.summary.scans;
   d.pending_scans.push_back({scan, d.lidar_guard.stats().in_gap, scanEndTime(scan)});
   // Bound the queue: with no IMU coming, scans must not pile up.
   if (d.pending_scans.size() > 50) {
-    if (d.method == EstimatorMethod::kScanToScan && d.imu.empty()) {
-      if (!d.no_imu_mode) spdlog::warn("no IMU data after 50 scans: scan-to-scan runs without IMU (constant-velocity guess)");
-      d.no_imu_mode = true;
+    if (d.scan_to_scan && d.imu.empty()) {
+      if (!d.scan_to_scan->withoutImu()) {
+        spdlog::warn("no IMU data after 50 scans: scan-to-scan runs without IMU (constant-velocity guess)");
+      }
+      d.scan_to_scan->runWithoutImu();
     } else {
       spdlog::warn("lidar scan at t={:.3f} dropped: IMU data does not reach it (IMU latest t={:.3f})",
                    d.pending_scans.front().scan.stamp, d.imu.latestTime());
       d.pending_scans.pop_front();
-      d.updateHealth(scan.stamp, "IMU does not cover the lidar data", HealthState::kError);
+      d.updateHealth(scan.stamp, HealthState::kError, HealthEvent::kImuBehindLidar);
     }
   }
   d.processReadyScans(false);
@@ -122,7 +122,7 @@ void Estimator::addWheel(const WheelSample& w) {
 
 void Estimator::finish() {
   Impl& d = *impl_;
-  if (d.method == EstimatorMethod::kScanToScan && d.imu.empty() && !d.pending_scans.empty()) d.no_imu_mode = true;
+  if (d.scan_to_scan && d.imu.empty() && !d.pending_scans.empty()) d.scan_to_scan->runWithoutImu();
   d.processReadyScans(true);
   d.summary.final_state = d.health.state;
 }
@@ -143,7 +143,8 @@ EstimatorSummary Estimator::summary() const {
 
 HealthOutput Estimator::health() const { return impl_->health; }
 
-void Estimator::Impl::updateHealth(double t, const std::string& reason, HealthState state) {
+void Estimator::Impl::updateHealth(double t, HealthState state, HealthEvent event, const std::string& detail,
+                                   LidarRejection rejection) {
   const auto& is = imu_guard.stats();
   const auto& ls = lidar_guard.stats();
   health.t = t;
@@ -154,10 +155,14 @@ void Estimator::Impl::updateHealth(double t, const std::string& reason, HealthSt
   health.lidar_max_gap = ls.max_gap;
   health.imu_dropped = is.duplicates + is.out_of_order + is.invalid;
   health.lidar_dropped = ls.duplicates + ls.out_of_order + ls.invalid;
-  const bool changed = health.state != state || health.reason != reason;
+  std::string reason = healthReason(event, detail);
+  // The detail (inlier count, initializer message) counts as a change too.
+  const bool changed = health.state != state || health.event != event || health.reason != reason;
   health.state = state;
-  health.reason = reason;
-  if (changed && state != HealthState::kOk) spdlog::warn("health {} at t={:.3f}: {}", toString(state), t, reason);
+  health.event = event;
+  health.lidar_rejection = rejection;
+  health.reason = std::move(reason);
+  if (changed && state != HealthState::kOk) spdlog::warn("health {} at t={:.3f}: {}", toString(state), t, health.reason);
   if (changed && callbacks.on_health) callbacks.on_health(health);
 }
 

@@ -1,22 +1,63 @@
 #pragma once
-// Private state of lion::Estimator (shared by the estimator_*.cpp files).
+// Private state of lion::Estimator (shared by the estimator_*.cpp files): the input
+// buffers, the initialization, LION's keyframe chain with the components its stages use
+// (estimator_scan.cpp, docs/modules/estimator.md), and the scan-to-scan baseline.
+#include <chrono>
 #include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include "imu_prediction.h"
 #include "lion/backend/fixed_lag_smoother.h"
 #include "lion/estimator/estimator.h"
 #include "lion/estimator/imu_buffer.h"
 #include "lion/estimator/input_guard.h"
+#include "lion/estimator/lidar_acceptance.h"
+#include "lion/estimator/long_baseline_links.h"
+#include "lion/estimator/standstill.h"
+#include "lion/estimator/wheel_aiding.h"
 #include "lion/imu/imu_propagator.h"
-#include "lion/imu/preintegration.h"
 #include "lion/lidar/gicp.h"
 #include "lion/lidar/preprocess.h"
+#include "scan_to_scan.h"
 
 namespace lion {
 
+/// What the stages of one LION keyframe pass on (Estimator::Impl::processScan), in the
+/// order the stages fill it.
+struct ScanFrame {
+  using Clock = std::chrono::steady_clock;
+  const LidarScan* scan = nullptr;
+  double t_end = 0.0;                     ///< the keyframe time
+  bool after_gap = false;                 ///< a lidar gap preceded the scan
+  Clock::time_point t_start;              ///< for the front-end time
+  // predict
+  bool imu_gap = false;                   ///< an IMU gap inside [previous keyframe, t_end]
+  std::optional<Preintegration> pre;      ///< IMU from the previous keyframe
+  NavState predicted;                     ///< IMU prediction at t_end from the previous keyframe
+  PoseTrack track;                        ///< body poses over the interval, for deskewing
+  // preprocess
+  PreprocessedCloudPtr cloud;             ///< deskewed, downsampled, at t_end
+  bool have_scan = false;                 ///< cloud has points
+  bool have_prev = false;                 ///< the previous keyframe's cloud has points
+  Pose guess = Pose::Identity();          ///< T_Lprev_Lcurr from the IMU
+  // lidar measurement, observability
+  bool standstill = false;                ///< zero-velocity update instead of GICP
+  LidarCheck lidar;                       ///< the lidar measurement or why there is none
+  ObservabilityOutput obs;
+  // wheel aiding, long-baseline link
+  WheelAid wheel;
+  std::vector<LidarLink> links;
+  double frontend_ms = 0.0;
+  // smoother
+  double backend_ms = 0.0;
+};
+
 struct Estimator::Impl {
+  using Clock = std::chrono::steady_clock;
   Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks cb);
 
   // ---- configuration
@@ -35,44 +76,31 @@ struct Estimator::Impl {
     double t_end = 0.0;                  ///< scanEndTime(scan), computed once (a pass over the points)
   };
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
-  bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
   std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (wheel factor, zero-velocity update)
-  /// The slip gate's reference (odometry.wheel_gate_speed): the last keyframe with a wheel
-  /// factor and the forward-speed change the IMU integrated since (IMU prediction minus the
-  /// smoothed state it started from, summed over the keyframe intervals).
-  struct WheelGateReference {
-    double t = 0.0;                      ///< [s]
-    double v_wheel = 0.0;                ///< its wheel speed [m/s]
-    double imu_dv = 0.0;                 ///< [m/s]
-  };
-  std::optional<WheelGateReference> wheel_ref;
 
   // ---- initialization
   bool initialized = false;
   bool moving_start = false;
-  double init_time = 0.0;
-  NavState init_state;
-  ImuBias init_bias;
+  InitialState init;
 
-  // ---- LION back-end and front-end
+  // ---- LION: the keyframe chain and its components
   std::unique_ptr<FixedLagSmoother> smoother;
   Gicp gicp;
+  LidarAcceptance lidar_acceptance;
+  StandstillDetector standstill;
+  WheelAiding wheel_aiding;
+  LongBaselineLinks long_baseline;
   PreprocessedCloudPtr prev_cloud;       ///< target of the next alignment
-  /// Clouds of the latest keyframes (time, cloud), newest last, for the long-baseline
-  /// factor (odometry.long_baseline_keyframes); cleared when the smoother (re)starts.
-  std::deque<std::pair<double, PreprocessedCloudPtr>> keyframe_clouds;
   double prev_kf_time = 0.0;
   bool have_keyframe = false;
   KeyframeEstimate last_kf;              ///< latest smoothed keyframe
+  Mat6 last_kf_cov = Mat6::Identity() * 1e-6;
   Pose T_B_L;                            ///< current extrinsic estimate
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());  ///< latest extrinsic sigmas (KeyframeOutput)
-  Mat6 last_kf_cov = Mat6::Identity() * 1e-6;
+  std::size_t consecutive_lidar_failures = 0;
 
-  // ---- scan-to-scan chain
-  Pose T_W_L_chain = Pose::Identity();
-  Pose last_rel_L = Pose::Identity();    ///< previous T_Lprev_Lcurr
-  double last_rel_dt = 0.0;
-  Vec3 s2s_v_W = Vec3::Zero();
+  // ---- the scan-to-scan baseline (EstimatorMethod::kScanToScan only)
+  std::unique_ptr<ScanToScanOdometry> scan_to_scan;
 
   // ---- IMU-rate output (propagated from the latest keyframe)
   ImuPropagator propagator;
@@ -81,41 +109,38 @@ struct Estimator::Impl {
   HealthOutput health;
   EstimatorSummary summary;
   double frontend_ms_sum = 0.0, backend_ms_sum = 0.0;
-  std::size_t consecutive_lidar_failures = 0;
 
   // estimator_init.cpp
   void tryInitialize();
-  // estimator_scan.cpp
+  // estimator_scan.cpp: the scan queue, LION's first keyframe and its stages in order
   void processReadyScans(bool flush);
-  void processScan(const LidarScan& scan, bool after_gap);
-  void processScanToScan(const LidarScan& scan, double t_end);
-  /// The mean wheel forward speed over [a, b] times wio.wheel_speed_scale (nullopt: wheel
-  /// factor disabled or no samples in the interval).
-  std::optional<double> wheelSpeedOver(double a, double b) const;
-  /// Forward speed of the wheel frame (wio.T_B_wheel) for a state [m/s].
-  double forwardSpeed(const NavState& x) const;
-  /// The slip gate (odometry.wheel_gate_speed): false when the wheel speed at t changed,
-  /// since the reference, by more than the gate beyond the IMU-integrated change.
-  bool wheelGateAccepts(double t, double v_wheel, bool imu_gap) const;
-  /// The long-baseline lidar link for the keyframe at t_end (odometry.long_baseline_keyframes):
-  /// GICP of `cloud` against the keyframe cloud that many keyframes back, from the guess
-  /// through the smoothed window and T_Lprev_Lcurr; nullopt when not due, not available or rejected.
-  std::optional<LidarLink> longBaselineLink(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr);
-  /// A GICP result as a lidar measurement, or the reason it is rejected (inliers, deviation
-  /// from the guess, non-finite Hessian; odometry.* checks); degeneracy-aware if configured
-  /// (*degenerate_removed, if given, set when directions were removed).
-  std::optional<LidarMeasurement> lidarMeasurement(const GicpResult& r, const Pose& guess, std::size_t source_size,
-                                                   std::string* reject_reason, bool* degenerate_removed) const;
+  void processScan(const LidarScan& scan, double t_end, bool after_gap);
+  void startFirstKeyframe(const LidarScan& scan, double t_end);
+  void predict(ScanFrame& f) const;
+  void preprocess(ScanFrame& f) const;
+  void measureLidar(ScanFrame& f);
+  void observe(ScanFrame& f) const;
+  void aidWithWheels(ScanFrame& f);
+  void linkLongBaseline(ScanFrame& f);
+  /// The smoother update; false when it diverged or rejected the keyframe (the window
+  /// then restarted from the IMU prediction).
+  bool smooth(ScanFrame& f);
+  void keepForNextScan(const ScanFrame& f);
+  void reportHealth(const ScanFrame& f);
+  void emitKeyframe(const ScanFrame& f);
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).
   void startWindow(const NavState& x, const ImuBias& bias);
-  /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
-  bool standstillWithin(double a, double b) const;
+  // estimator_scan_to_scan.cpp
+  void processScanToScan(const LidarScan& scan, double t_end);
   // estimator_output.cpp
   void emitImuOutput(const ImuSample& s);
   /// Propagates the output from `base` (at base.t) through the IMU already buffered.
   void restartOutput(const NavState& base, const ImuBias& bias, const Mat6& base_cov);
-  void updateHealth(double t, const std::string& reason, HealthState state);
+  // estimator.cpp
+  /// Sets the health (event with its detail, see healthReason) and reports a change.
+  void updateHealth(double t, HealthState state, HealthEvent event, const std::string& detail = {},
+                    LidarRejection rejection = LidarRejection::kNone);
 };
 
 }  // namespace lion

@@ -16,7 +16,7 @@ void Estimator::Impl::tryInitialize() {
   const StaticInitResult r = estimateStaticInit(samples, config.init, config.imu.gravity);
   if (!r.valid) {
     // Not enough usable data yet (e.g. NaN-only): keep collecting, bounded.
-    updateHealth(imu.latestTime(), "initialization failed: " + r.message, HealthState::kInitializing);
+    updateHealth(imu.latestTime(), HealthState::kInitializing, HealthEvent::kInitializationFailed, r.message);
     imu.dropBefore(imu.latestTime() - config.init.static_duration);
     return;
   }
@@ -25,23 +25,24 @@ void Estimator::Impl::tryInitialize() {
     spdlog::warn("LION started while moving ({}): best-effort gravity estimate, zero initial velocity assumed",
                  r.message);
   }
-  init_time = imu.latestTime();
-  init_state.t = init_time;
-  init_state.T_W_B = makePose(r.R_W_B, Vec3::Zero());
-  init_state.v_W = Vec3::Zero();
-  init_bias.gyro = r.bias.gyro;
-  init_bias.acc = Vec3::Zero();
+  init.t = imu.latestTime();
+  init.state.t = init.t;
+  init.state.T_W_B = makePose(r.R_W_B, Vec3::Zero());
+  init.state.v_W = Vec3::Zero();
+  init.bias.gyro = r.bias.gyro;
+  init.bias.acc = Vec3::Zero();
   initialized = true;
-  imu.dropBefore(init_time);
+  imu.dropBefore(init.t);
   if (method == EstimatorMethod::kLion) {
     smoother = std::make_unique<FixedLagSmoother>(config.smoother, config.extrinsics, g_W);
-    restartOutput(init_state, init_bias, Mat6::Identity() * 1e-6);
+    restartOutput(init.state, init.bias, Mat6::Identity() * 1e-6);
   }
   const Mat3& R = r.R_W_B;
   const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
   spdlog::info("initialized at t={:.3f}: roll {:.2f} deg, pitch {:.2f} deg, gyro bias [{:.4f} {:.4f} {:.4f}] rad/s",
-               init_time, roll * 57.29578, pitch * 57.29578, r.bias.gyro.x(), r.bias.gyro.y(), r.bias.gyro.z());
-  updateHealth(init_time, moving_start ? "initialized while moving" : "", moving_start ? HealthState::kWarn : HealthState::kOk);
+               init.t, roll * 57.29578, pitch * 57.29578, r.bias.gyro.x(), r.bias.gyro.y(), r.bias.gyro.z());
+  updateHealth(init.t, moving_start ? HealthState::kWarn : HealthState::kOk,
+               moving_start ? HealthEvent::kInitializedWhileMoving : HealthEvent::kNone);
 }
 
 }  // namespace lion

@@ -66,9 +66,9 @@ TEST(LionSim, Deterministic) {
   }
 }
 
-bool sawHealth(const SimRun& run, HealthState state, const std::string& reason_part) {
+bool sawHealth(const SimRun& run, HealthState state, HealthEvent event) {
   for (const auto& h : run.health) {
-    if (h.state == state && h.reason.find(reason_part) != std::string::npos) return true;
+    if (h.state == state && h.event == event) return true;
   }
   return false;
 }
@@ -96,9 +96,9 @@ TEST(LionSim, RecoversFromBadInput) {
   };
   SimRun run = runOnSimulation(mine(), kDuration, EstimatorMethod::kLion, {}, faults);
   ASSERT_TRUE(run.summary.initialized);
-  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "empty lidar scan"));
-  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "lidar gap"));
-  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, "IMU gap"));
+  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, HealthEvent::kEmptyLidarScan));
+  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, HealthEvent::kLidarGap));
+  EXPECT_TRUE(sawHealth(run, HealthState::kWarn, HealthEvent::kImuGap));
   // Output continues to the end of the data.
   ASSERT_FALSE(run.odometry.empty());
   EXPECT_GT(run.odometry.back().t, t0 + kDuration - 0.1);
@@ -114,7 +114,7 @@ TEST(LionSim, RecoversFromBadInput) {
   // the only warning left), and the trajectory is still good.
   const HealthOutput& last = run.health.back();
   EXPECT_TRUE(last.state == HealthState::kOk ||
-              (last.state == HealthState::kWarn && last.reason.find("low observability") != std::string::npos))
+              (last.state == HealthState::kWarn && last.event == HealthEvent::kLowObservability))
       << toString(last.state) << ": " << last.reason;
   const EvalResult e = evaluateRun(run.gt, run.odometry);
   std::printf("with faults: t(%%) %.2f, R(rad) %.4f, final error %.3f m\n", e.paper.t_percent, e.paper.R_rad,

@@ -1,6 +1,7 @@
 #pragma once
 /// What the estimator emits besides the IMU-rate odometry (lion/core/types.h).
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -37,11 +38,52 @@ struct ObservabilityOutput {
   bool wheel_slip = false;              ///< its wheel factor was skipped: wheels slipping (odometry.wheel_gate_speed)
 };
 
+/// Why the estimator's health is what it is (HealthOutput::event).
+enum class HealthEvent : std::uint8_t {
+  kNone,                     ///< OK
+  kWaitingForImu,            ///< not initialized: static IMU data still being collected
+  kInitializationFailed,     ///< the static initializer found the data unusable (its message follows)
+  kInitializedWhileMoving,   ///< initialized with a best-effort gravity estimate
+  kImuSaturated,             ///< an IMU sample at or above imu.accel_saturation / imu.gyro_saturation
+  kImuGap,                   ///< the latest IMU interval was a gap
+  kEmptyLidarScan,           ///< a lidar scan without points was dropped
+  kImuBehindLidar,           ///< a scan was dropped: the IMU data does not reach it
+  kLidarRejected,            ///< no lidar factor for this keyframe (HealthOutput::lidar_rejection says why)
+  kLidarGap,                 ///< a lidar gap preceded this scan
+  kLowObservability,         ///< kappa above observability.kappa_threshold
+  kSmootherReinitialized,    ///< divergence or a rejected keyframe: the window restarted
+  kScanToScanGicpRejected,   ///< scan-to-scan: the GICP result failed the inlier checks
+};
+/// The text of an event as logged and written to health.csv ("" for kNone). Events with
+/// a detail (kInitializationFailed, kLidarRejected) are followed by ": " and the detail
+/// in HealthOutput::reason.
+const char* toString(HealthEvent e);
+
+/// HealthOutput::reason for an event: toString(e), followed by ": " and `detail` for the
+/// events with a detail (the static initializer's message, describe(LidarRejection, ...)).
+std::string healthReason(HealthEvent e, const std::string& detail = {});
+
+/// Why a keyframe's lidar measurement was rejected (LION).
+enum class LidarRejection : std::uint8_t {
+  kNone,
+  kTooFewInliers,      ///< odometry.min_inliers / min_inlier_ratio
+  kFarFromGuess,       ///< odometry.max_guess_deviation_*
+  kHessianNotFinite,
+  kEmptyScan,          ///< no points after preprocessing (or no previous scan)
+};
+/// The text of a rejection ("too few GICP inliers" etc.; the inlier count is added by
+/// describe(LidarRejection, std::size_t)).
+const char* toString(LidarRejection r);
+/// The rejection as written after "lidar measurement rejected: ", e.g. "too few GICP inliers (12)".
+std::string describe(LidarRejection r, std::size_t inliers);
+
 /// Input and estimator health, emitted once per processed scan and on state changes.
 struct HealthOutput {
   double t = 0.0;
   HealthState state = HealthState::kInitializing;
-  std::string reason;                   ///< why not OK ("" when OK)
+  HealthEvent event = HealthEvent::kWaitingForImu;          ///< why (kNone when OK)
+  LidarRejection lidar_rejection = LidarRejection::kNone;  ///< with HealthEvent::kLidarRejected: which check failed
+  std::string reason;                   ///< the text of event with its detail, for logs and health.csv ("" when OK)
   double imu_rate = 0.0;                ///< [Hz] mean since start
   double lidar_rate = 0.0;
   double wheel_rate = 0.0;

@@ -1,0 +1,72 @@
+#pragma once
+/// Wheel aiding of LION's keyframes (odometry.wheel_factor, beyond the paper): the wheel
+/// forward speed averaged over odometry.wheel_window around the keyframe time becomes a
+/// wheel velocity factor (lion/backend/wheel_factor.h), unless the slip gate
+/// (odometry.wheel_gate_speed) finds that the wheel speed changed, since the last keyframe
+/// with a wheel factor, by more than the gate beyond the forward-speed change the IMU
+/// integrated over the same keyframe intervals (wheels slipping).
+#include <deque>
+#include <optional>
+
+#include "lion/backend/wheel_factor.h"
+#include "lion/config/odometry_config.h"
+#include "lion/core/types.h"
+#include "lion/imu/nav_state.h"
+
+namespace lion {
+
+/// The slip gate's reference: the last keyframe with a wheel factor and the forward-speed
+/// change the IMU integrated since (IMU prediction minus the smoothed state it started
+/// from, summed over the keyframe intervals).
+struct WheelGateReference {
+  double t = 0.0;        ///< [s]
+  double v_wheel = 0.0;  ///< its wheel speed [m/s]
+  double imu_dv = 0.0;   ///< [m/s]
+};
+
+/// What wheel aiding gives one keyframe.
+struct WheelAid {
+  std::optional<double> speed;                       ///< the mean wheel speed around it (nullopt: none)
+  std::optional<WheelVelocityMeasurement> velocity;  ///< the wheel factor, if one is added
+  bool slip = false;                                 ///< the slip gate skipped the wheel factor
+};
+
+class WheelAiding {
+ public:
+  /// Reads odometry.wheel_* ; T_B_wheel: the wheel frame in B; speed_scale multiplies the
+  /// wheel forward speed (calibration).
+  WheelAiding(const OdometryConfig& odometry, const Pose& T_B_wheel, double speed_scale);
+
+  /// The keyframe at t, predicted by the IMU from `previous` (the smoothed state of the
+  /// previous keyframe): adds the IMU's forward-speed change to the gate's reference,
+  /// averages the wheels, and gates (odometry.wheel_factor_only_degenerate: only when
+  /// `degenerate`). No gate test across an IMU gap (`imu_gap`).
+  WheelAid keyframe(double t, const std::deque<WheelSample>& wheel, const NavState& previous,
+                    const NavState& predicted, bool degenerate, bool imu_gap);
+  /// The smoother accepted the keyframe at t with a wheel factor of speed v_wheel: it
+  /// becomes the gate's reference.
+  void accepted(double t, double v_wheel) { reference_ = WheelGateReference{t, v_wheel, 0.0}; }
+  /// Forgets the reference (the smoother window restarted).
+  void reset() { reference_.reset(); }
+  const std::optional<WheelGateReference>& reference() const { return reference_; }
+
+  /// The mean forward speed of the samples in [a, b] times the speed scale (nullopt: wheel
+  /// factor disabled or no samples in the interval).
+  std::optional<double> speedOver(const std::deque<WheelSample>& wheel, double a, double b) const;
+  /// Forward speed of the wheel frame for a state [m/s].
+  double forwardSpeed(const NavState& x) const;
+  /// The slip gate: false when the wheel speed at t changed, since the reference, by more
+  /// than odometry.wheel_gate_speed beyond the IMU-integrated change. True without a
+  /// reference, with one older than odometry.wheel_gate_max_duration, or across an IMU gap.
+  bool gateAccepts(double t, double v_wheel, bool imu_gap) const;
+
+ private:
+  bool enabled_, only_degenerate_;
+  double sigma_forward_, sigma_lateral_, sigma_vertical_, window_;
+  double gate_speed_, gate_max_duration_;
+  Pose T_B_wheel_;
+  double speed_scale_;
+  std::optional<WheelGateReference> reference_;
+};
+
+}  // namespace lion
