@@ -50,7 +50,7 @@ TEST(Smoother, NoiselessDataRecoversVelocityAndBiasesFromWrongGuess) {
   sc.prior.acc_bias = 1.0;
   sc.prior.gyro_bias = 0.1;
   SmootherConfig cfg;
-  cfg.lidar_covariance_scale = 10.0;  // as this test was written (the default is 100)
+  cfg.lidar_covariance_scale = 10.0;  // this test's scale (the default is 100)
   FixedLagSmoother s(cfg, test::extrinsicsFrom(sc.T_B_L_true), kGravity);
   // Initial velocity 0.36 m/s off, biases guessed zero.
   s.initialize([&] { NavState x = sc.imu.traj.state(0.0); x.v_W += Vec3(0.3, -0.2, 0.1); return x; }(), ImuBias{},

@@ -18,6 +18,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "lion/backend/lidar_factor.h"
@@ -28,6 +29,11 @@
 #include "lion/config/estimator_config.h"
 #include "lion/config/sensor_config.h"
 #include "lion/imu/preintegration.h"
+
+namespace ceres {
+class Covariance;
+class Problem;
+}  // namespace ceres
 
 namespace lion {
 
@@ -82,12 +88,49 @@ class FixedLagSmoother {
 
   void addFactor(FactorKind kind, std::unique_ptr<ceres::CostFunction> cost, std::vector<double*> blocks,
                  std::unique_ptr<ceres::LossFunction> loss = nullptr);
+  BlockShape shapeOf(const double* block) const;
+  KeyframeEstimate estimateOf(const Keyframe& kf) const;
+
+  // addKeyframe, step by step.
+  /// Why the keyframe at t with this pre-integration must be rejected ("" when it may be
+  /// added); warns when the pre-integration does not span the keyframe interval.
+  std::string keyframeInputError(double t, const Preintegration& preint) const;
+  /// Appends the keyframe at t, initialized by the IMU prediction from the newest one, and
+  /// the IMU factor between them; false (window unchanged) when the prediction is not finite.
+  bool appendPredictedKeyframe(double t, const Preintegration& preint);
   /// Adds a lidar factor between `from` and `to`; false (and a warning) if not finite/symmetric.
   bool addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t);
-  BlockShape shapeOf(const double* block) const;
+  /// Long-baseline lidar factors into `cur`; counts them in res.links_added / links_ignored.
+  void addLinkFactors(const std::vector<LidarLink>& links, Keyframe& cur, SmootherResult& res);
+  /// The wheel velocity factor on `cur`, unless not finite (warning).
+  void addWheelFactor(const WheelVelocityMeasurement& wheel, Keyframe& cur);
+
+  // solve, step by step.
+  using StateSnapshot = std::vector<std::vector<double>>;  ///< pose, speed_bias per keyframe, then T_B_L
+  /// Solves the window's problem; restores the states when the solution is not usable.
   SmootherResult solve();
+  /// Parameter blocks (the extrinsic constant unless estimated online; the oldest pose
+  /// constant once a state was dropped without marginalization) and every factor.
+  void buildProblem(ceres::Problem& problem);
+  StateSnapshot snapshotStates() const;
+  void restoreStates(const StateSnapshot& snapshot);
+  bool statesFinite() const;
+  /// The latest pose's covariance (smoother.compute_covariance) and, when due, the
+  /// extrinsic's (extrinsics.covariance_interval), from one ceres::Covariance; only after a
+  /// usable solve.
+  void computeCovariances(ceres::Problem& problem, SmootherResult& res);
+  void readPoseCovariance(const ceres::Covariance& covariance, bool computed, SmootherResult& res) const;
+  void readExtrinsicCovariance(const ceres::Covariance& covariance, bool computed, SmootherResult& res) const;
+
+  // Window shrinking: marginalization (or dropping) of the states older than the window.
+  /// Removes the oldest keyframes while the window spans config.window; returns how many.
+  /// prior_rank: residual dimension of the last marginalization prior made (0: none).
   int shrinkWindow(int& prior_rank);
-  KeyframeEstimate estimateOf(const Keyframe& kf) const;
+  /// Indices of the factors on kf's blocks, ascending.
+  std::vector<std::size_t> factorsTouching(const Keyframe& kf) const;
+  /// Marginalizes the oldest keyframe into a prior on the blocks it was connected to (or
+  /// drops it without SmootherConfig::marginalize) and removes it with its factors.
+  void removeOldest(int& prior_rank);
 
   SmootherConfig config_;
   ExtrinsicsConfig extrinsics_config_;

@@ -1,5 +1,5 @@
 #pragma once
-/// Wheel velocity factor on one keyframe (beyond the paper, issue 6 §5): the body-frame
+/// Wheel velocity factor on one keyframe (beyond the paper): the body-frame
 /// velocity R_W_B^T v_W equals the velocity the wheels measure, v_B = R_B_O (v_forward,
 /// 0, 0) — forward speed from the wheel encoders, zero lateral and vertical speed of the
 /// wheel frame O (the non-holonomic constraints of a ground robot). The lever arm between
