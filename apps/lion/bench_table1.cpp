@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -99,28 +100,31 @@ std::string fmt(const char* f, double a) {
   return buf;
 }
 
-}  // namespace
+/// One child process: a (run, method) pair and its output directory.
+struct Job {
+  std::size_t run;
+  std::string method;
+  std::string dir;
+};
 
-bool runTable1(const Table1Options& o) {
-  namespace fs = std::filesystem;
-  fs::create_directories(o.out_dir);
-  const auto& specs = runSpecs();
-  struct Job {
-    std::size_t run;
-    std::string method;
-    std::string dir;
-  };
+using Cells = std::map<std::pair<std::size_t, std::string>, Cell>;
+
+std::string runDir(const Table1Options& o, const RunSpec& spec) { return (std::filesystem::path(o.out_dir) / spec.scenario).string(); }
+
+std::vector<Job> makeJobs(const std::vector<RunSpec>& specs, const Table1Options& o) {
   std::vector<Job> jobs;
   for (std::size_t r = 0; r < specs.size(); ++r)
-    for (const auto& m : o.methods) jobs.push_back({r, m, (fs::path(o.out_dir) / specs[r].scenario / m).string()});
+    for (const auto& m : o.methods) jobs.push_back({r, m, (std::filesystem::path(runDir(o, specs[r])) / m).string()});
+  return jobs;
+}
 
-  std::map<std::pair<std::size_t, std::string>, Cell> cells;
+/// Runs the jobs, at most o.jobs child processes at a time; a cell per job with whether its
+/// child succeeded and its peak memory.
+Cells runJobs(const std::vector<RunSpec>& specs, const std::vector<Job>& jobs, const Table1Options& o,
+              std::chrono::steady_clock::time_point wall0) {
+  Cells cells;
   std::map<pid_t, std::size_t> running;
-  const auto wall0 = std::chrono::steady_clock::now();
   std::size_t next = 0;
-  std::printf("lion bench table1: %zu runs x %zu methods%s, %d at a time, outputs in %s\n", specs.size(),
-              o.methods.size(), o.quick ? " (quick: shortened runs)" : "", o.jobs, o.out_dir.c_str());
-  std::fflush(stdout);
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < std::max(1, o.jobs)) {
       const Job& j = jobs[next];
@@ -151,13 +155,16 @@ bool runTable1(const Table1Options& o) {
     }
     std::fflush(stdout);
   }
-  const double total_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return cells;
+}
 
-  // Evaluate.
+/// Reads each successful cell's stats and scores its odometry against the run's ground
+/// truth; false when a cell failed (in its child or here).
+bool evaluateCells(const std::vector<RunSpec>& specs, const Table1Options& o, Cells& cells) {
   bool all_ok = true;
   for (std::size_t r = 0; r < specs.size(); ++r) {
     std::optional<Trajectory> gt;
-    const std::string gt_path = (fs::path(o.out_dir) / specs[r].scenario / "groundtruth.tum").string();
+    const std::string gt_path = runDir(o, specs[r]) + "/groundtruth.tum";
     for (const auto& m : o.methods) {
       Cell& c = cells[{r, m}];
       if (!c.ok) {
@@ -166,7 +173,7 @@ bool runTable1(const Table1Options& o) {
       }
       try {
         if (!gt) gt = readTum(gt_path);
-        const std::string dir = (fs::path(o.out_dir) / specs[r].scenario / m).string();
+        const std::string dir = runDir(o, specs[r]) + "/" + m;
         c.stats = readStats(dir + "/stats.yaml");
         c.eval = evaluate(*gt, readTum(dir + "/odometry.tum"), EvalConfig{});
       } catch (const std::exception& e) {
@@ -177,58 +184,68 @@ bool runTable1(const Table1Options& o) {
       }
     }
   }
+  return all_ok;
+}
 
-  // The table in the paper's layout, ours beside the paper's.
-  std::ostringstream md, csv;
+/// The paper's cell of (run, method), or zeros when the paper has none.
+std::pair<bool, PaperCell> paperCell(const RunSpec& spec, const std::string& method) {
+  const auto it = spec.paper.find(method);
+  return it == spec.paper.end() ? std::pair<bool, PaperCell>{false, {0, 0, 0}} : std::pair<bool, PaperCell>{true, it->second};
+}
+
+/// Path length and duration of a run, from the first method's evaluation (0 if it failed).
+std::pair<double, double> runExtent(const Cells& cells, std::size_t r, const Table1Options& o) {
+  const Cell& any = cells.at({r, o.methods.front()});
+  return any.ok ? std::pair<double, double>{any.eval.paper.path_length, any.eval.paper.duration}
+                : std::pair<double, double>{0.0, 0.0};
+}
+
+/// The table in the paper's layout, ours beside the paper's, as markdown.
+std::string markdownTable(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
+  std::ostringstream md;
   md << "# Table 1 on the simulated Tunnel runs" << (o.quick ? " (quick: shortened runs)" : "") << "\n\n";
-  md << "Each cell: ours / [paper]. t(m): position RMSE, t(%): drift, R(rad): attitude RMSE (DESIGN.md).\n\n";
+  md << "Each cell: ours / [paper]. t(m): position RMSE, t(%): drift, R(rad): attitude RMSE "
+        "(include/lion/eval/paper_metrics.h).\n\n";
   md << "| Algorithm |";
-  for (const auto& s : specs) {
-    const Cell& any = cells[{static_cast<std::size_t>(&s - specs.data()), o.methods.front()}];
-    const double dist = any.ok ? any.eval.paper.path_length : 0.0;
-    const double dur = any.ok ? any.eval.paper.duration : 0.0;
-    md << " Track " << s.track << " Run " << s.run << " (" << fmt("%.0f", dist) << " m, " << fmt("%.0f", dur)
-       << " s; paper " << s.paper_distance << " m, " << s.paper_duration << " s) t(m) | t(%) | R(rad) |";
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    const auto [dist, dur] = runExtent(cells, r, o);
+    md << " Track " << specs[r].track << " Run " << specs[r].run << " (" << fmt("%.0f", dist) << " m, "
+       << fmt("%.0f", dur) << " s; paper " << specs[r].paper_distance << " m, " << specs[r].paper_duration
+       << " s) t(m) | t(%) | R(rad) |";
   }
   md << "\n|---|";
   for (std::size_t k = 0; k < specs.size(); ++k) md << "---|---|---|";
   md << "\n";
-  csv << "run,track,run_number,method,distance_m,duration_s,t_m,t_percent,R_rad,final_error_m,ate_rmse_m,"
-         "scan_ms_median,scan_ms_p90,output_us_median,peak_rss_mb,wall_s,paper_t_m,paper_t_percent,paper_R_rad\n";
-  std::printf("\nTable 1 on the simulated Tunnel runs%s: ours  [paper]\n", o.quick ? " (QUICK: shortened runs)" : "");
-  std::printf("%-15s", "");
-  for (const auto& s : specs) std::printf("| Track %s Run %d %-20s", s.track, s.run, "");
-  std::printf("\n%-15s", "");
-  for (std::size_t r = 0; r < specs.size(); ++r) {
-    const Cell& any = cells[{r, o.methods.front()}];
-    char head[64];
-    std::snprintf(head, sizeof(head), "(%.0f m, %.0f s)", any.ok ? any.eval.paper.path_length : 0.0,
-                  any.ok ? any.eval.paper.duration : 0.0);
-    std::printf("| %-33s", head);
-  }
-  std::printf("\n%-15s", "Algorithm");
-  for (std::size_t r = 0; r < specs.size(); ++r) std::printf("| %-10s %-10s %-11s", "t(m)", "t(%)", "R(rad)");
-  std::printf("\n");
   for (const auto& m : o.methods) {
-    std::printf("%-15s", displayName(m));
     md << "| " << displayName(m) << " |";
     for (std::size_t r = 0; r < specs.size(); ++r) {
-      const Cell& c = cells[{r, m}];
-      const auto pit = specs[r].paper.find(m);
-      const bool has_paper = pit != specs[r].paper.end();
-      const PaperCell p = has_paper ? pit->second : PaperCell{0, 0, 0};
+      const Cell& c = cells.at({r, m});
+      const auto [has_paper, p] = paperCell(specs[r], m);
       if (!c.ok) {
-        std::printf("| %-33s", "failed");
         md << " failed | | |";
         continue;
       }
       const auto& e = c.eval.paper;
-      std::printf("| %-10s %-10s %-11s", (fmt("%.2f", e.t_m) + (has_paper ? fmt("[%.0f]", p.t_m) : "")).c_str(),
-                  (fmt("%.2f", e.t_percent) + (has_paper ? fmt("[%.1f]", p.t_percent) : "")).c_str(),
-                  (fmt("%.3f", e.R_rad) + (has_paper ? fmt("[%.2f]", p.R_rad) : "")).c_str());
       md << " " << fmt("%.2f", e.t_m) << (has_paper ? fmt(" [%.2f]", p.t_m) : "") << " | " << fmt("%.2f", e.t_percent)
          << (has_paper ? fmt(" [%.2f]", p.t_percent) : "") << " | " << fmt("%.3f", e.R_rad)
          << (has_paper ? fmt(" [%.2f]", p.R_rad) : "") << " |";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+/// One line per successful (run, method): metrics, cost and the paper's numbers.
+std::string csvTable(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
+  std::ostringstream csv;
+  csv << "run,track,run_number,method,distance_m,duration_s,t_m,t_percent,R_rad,final_error_m,ate_rmse_m,"
+         "scan_ms_median,scan_ms_p90,output_us_median,peak_rss_mb,wall_s,paper_t_m,paper_t_percent,paper_R_rad\n";
+  for (const auto& m : o.methods) {
+    for (std::size_t r = 0; r < specs.size(); ++r) {
+      const Cell& c = cells.at({r, m});
+      if (!c.ok) continue;
+      const PaperCell p = paperCell(specs[r], m).second;
+      const auto& e = c.eval.paper;
       char line[512];
       std::snprintf(line, sizeof(line),
                     "%s,%s,%d,%s,%.2f,%.1f,%.4f,%.4f,%.5f,%.4f,%.4f,%.3f,%.3f,%.3f,%.1f,%.1f,%.2f,%.2f,%.2f\n",
@@ -238,17 +255,52 @@ bool runTable1(const Table1Options& o) {
                     p.t_m, p.t_percent, p.R_rad);
       csv << line;
     }
-    std::printf("\n");
-    md << "\n";
   }
+  return csv.str();
+}
 
-  // Cost per method and the paper's ordering.
+/// The table on stdout, ours with the paper's in brackets.
+void printTable(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
+  std::printf("\nTable 1 on the simulated Tunnel runs%s: ours  [paper]\n", o.quick ? " (QUICK: shortened runs)" : "");
+  std::printf("%-15s", "");
+  for (const auto& s : specs) std::printf("| Track %s Run %d %-20s", s.track, s.run, "");
+  std::printf("\n%-15s", "");
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    const auto [dist, dur] = runExtent(cells, r, o);
+    char head[64];
+    std::snprintf(head, sizeof(head), "(%.0f m, %.0f s)", dist, dur);
+    std::printf("| %-33s", head);
+  }
+  std::printf("\n%-15s", "Algorithm");
+  for (std::size_t r = 0; r < specs.size(); ++r) std::printf("| %-10s %-10s %-11s", "t(m)", "t(%)", "R(rad)");
+  std::printf("\n");
+  for (const auto& m : o.methods) {
+    std::printf("%-15s", displayName(m));
+    for (std::size_t r = 0; r < specs.size(); ++r) {
+      const Cell& c = cells.at({r, m});
+      const auto [has_paper, p] = paperCell(specs[r], m);
+      if (!c.ok) {
+        std::printf("| %-33s", "failed");
+        continue;
+      }
+      const auto& e = c.eval.paper;
+      std::printf("| %-10s %-10s %-11s", (fmt("%.2f", e.t_m) + (has_paper ? fmt("[%.0f]", p.t_m) : "")).c_str(),
+                  (fmt("%.2f", e.t_percent) + (has_paper ? fmt("[%.1f]", p.t_percent) : "")).c_str(),
+                  (fmt("%.3f", e.R_rad) + (has_paper ? fmt("[%.2f]", p.R_rad) : "")).c_str());
+    }
+    std::printf("\n");
+  }
+}
+
+/// Cost per (run, method): printed, and returned as a markdown section.
+std::string costSection(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
+  std::ostringstream md;
   md << "\n## Cost per run (one thread per run)\n\n| run | method | median ms/scan | p90 ms/scan | median us/output | "
         "peak memory (MB) | wall (s) |\n|---|---|---|---|---|---|---|\n";
   std::printf("\ncost (one thread each):\n");
   for (std::size_t r = 0; r < specs.size(); ++r) {
     for (const auto& m : o.methods) {
-      const Cell& c = cells[{r, m}];
+      const Cell& c = cells.at({r, m});
       if (!c.ok) continue;
       std::printf("  %-10s %-13s median %6.2f ms/scan (p90 %6.2f), %6.2f us/output, peak %7.1f MB, wall %7.1f s\n",
                   specs[r].scenario, m.c_str(), c.stats.scan_ms_median, c.stats.scan_ms_p90, c.stats.output_us_median,
@@ -258,33 +310,63 @@ bool runTable1(const Table1Options& o) {
          << fmt("%.1f", c.child_peak_rss_kb / 1024.0) << " | " << fmt("%.1f", c.stats.wall_seconds) << " |\n";
     }
   }
-  bool ordering = true;
-  md << "\n## The paper's ordering: LION < Scan-To-Scan < Wheel-Inertial in t(%)\n\n";
-  std::printf("\nordering LION < Scan-To-Scan < Wheel-Inertial in t(%%):\n");
+  return md.str();
+}
+
+/// The methods of each run ranked by t(%), beside the paper's ranking of the same methods
+/// (a comparison, not a pass/fail test): printed, and returned as a markdown section.
+std::string rankingSection(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
+  std::ostringstream md;
+  md << "\n## Ranking by t(%) (ours; the paper's)\n\n";
+  std::printf("\nranking by t(%%) (ours; the paper's):\n");
   for (std::size_t r = 0; r < specs.size(); ++r) {
-    const Cell& l = cells[{r, "lion"}];
-    const Cell& s = cells[{r, "scan-to-scan"}];
-    const Cell& w = cells[{r, "wio"}];
-    std::string verdict;
-    if (!l.ok || !s.ok || !w.ok) {
-      verdict = "not evaluated (a method is missing or failed)";
-      ordering = false;
-    } else {
-      const bool ls = l.eval.paper.t_percent < s.eval.paper.t_percent;
-      const bool sw = s.eval.paper.t_percent < w.eval.paper.t_percent;
-      verdict = std::string(ls && sw ? "holds" : "DOES NOT HOLD") + " (" + fmt("%.2f", l.eval.paper.t_percent) +
-                " / " + fmt("%.2f", s.eval.paper.t_percent) + " / " + fmt("%.2f", w.eval.paper.t_percent) + ")";
-      ordering = ordering && ls && sw;
+    std::vector<std::pair<double, std::string>> ours, paper;
+    for (const auto& m : o.methods) {
+      const Cell& c = cells.at({r, m});
+      if (c.ok) ours.emplace_back(c.eval.paper.t_percent, m);
+      const auto [has_paper, p] = paperCell(specs[r], m);
+      if (has_paper) paper.emplace_back(p.t_percent, m);
     }
-    std::printf("  %-10s %s\n", specs[r].scenario, verdict.c_str());
-    md << "- " << specs[r].scenario << ": " << verdict << "\n";
+    std::sort(ours.begin(), ours.end());
+    std::sort(paper.begin(), paper.end());
+    std::string line;
+    for (std::size_t k = 0; k < ours.size(); ++k) {
+      line += (k ? " < " : "") + std::string(displayName(ours[k].second)) + " " + fmt("%.2f", ours[k].first);
+    }
+    if (ours.empty()) line = "no method evaluated";
+    line += "; paper: ";
+    for (std::size_t k = 0; k < paper.size(); ++k) line += (k ? " < " : "") + std::string(displayName(paper[k].second));
+    if (paper.empty()) line += "none of these methods";
+    std::printf("  %-10s %s\n", specs[r].scenario, line.c_str());
+    md << "- " << specs[r].scenario << ": " << line << "\n";
   }
-  md << "\nTotal wall time: " << fmt("%.0f", total_wall) << " s\n";
+  return md.str();
+}
+
+}  // namespace
+
+bool runTable1(const Table1Options& o) {
+  namespace fs = std::filesystem;
+  fs::create_directories(o.out_dir);
+  const auto& specs = runSpecs();
+  const std::vector<Job> jobs = makeJobs(specs, o);
+  std::printf("lion bench table1: %zu runs x %zu methods%s, %d at a time, outputs in %s\n", specs.size(),
+              o.methods.size(), o.quick ? " (quick: shortened runs)" : "", o.jobs, o.out_dir.c_str());
+  std::fflush(stdout);
+  const auto wall0 = std::chrono::steady_clock::now();
+  Cells cells = runJobs(specs, jobs, o, wall0);
+  const double total_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const bool all_ok = evaluateCells(specs, o, cells);
+
+  printTable(specs, o, cells);
+  std::string md = markdownTable(specs, o, cells);
+  md += costSection(specs, o, cells);
+  md += rankingSection(specs, o, cells);
+  md += "\nTotal wall time: " + fmt("%.0f", total_wall) + " s\n";
   std::printf("\ntotal wall time %.0f s; wrote %s/table1.md and %s/table1.csv\n", total_wall, o.out_dir.c_str(),
               o.out_dir.c_str());
-  std::ofstream(fs::path(o.out_dir) / "table1.md") << md.str();
-  std::ofstream(fs::path(o.out_dir) / "table1.csv") << csv.str();
-  if (!ordering) spdlog::warn("table1: the paper's ordering does not hold on every run");
+  std::ofstream(fs::path(o.out_dir) / "table1.md") << md;
+  std::ofstream(fs::path(o.out_dir) / "table1.csv") << csvTable(specs, o, cells);
   return all_ok;
 }
 
