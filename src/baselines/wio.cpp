@@ -1,10 +1,13 @@
 #include "lion/baselines/wio.h"
-#include "lion/imu/imu_noise_config.h"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "lion/imu/imu_limits.h"
+#include "lion/imu/imu_noise_config.h"
+#include "lion/imu/static_init.h"
 
 namespace lion {
 namespace {
@@ -26,6 +29,7 @@ WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuC
                                              std::optional<Pose> T_B_wheel)
     : config_(config),
       imu_config_(imu),
+      imu_gap_(ImuGapRule::fromConfig(imu)),
       T_B_O_(T_B_wheel ? *T_B_wheel : config.T_B_wheel.toPose()),
       ekf_(imuNoiseFromConfig(imu), Vec3(0.0, 0.0, -imu.gravity), T_B_O_) {
   validateConfig(config_);
@@ -142,7 +146,7 @@ std::optional<OdometryOutput> WheelInertialOdometry::addImu(const ImuSample& imu
 
 void WheelInertialOdometry::processImu(const ImuSample& imu, bool replay) {
   const double dt = imu.t - last_imu_.t;
-  const bool gap = dt > config_.max_imu_gap;
+  const bool gap = imu_gap_.isGap(dt);
   if (gap) {
     last_gap_t_ = imu.t;
     if (!replay) {
@@ -254,61 +258,66 @@ void WheelInertialOdometry::tryInitialize(const ImuSample& imu) {
   init_imu_.push_back(imu);
   if (imu.t - init_imu_.front().t < config_.init_duration) return;
 
-  Vec3 f_B = Vec3::Zero(), w_mean = Vec3::Zero();
-  for (const auto& s : init_imu_) {
-    f_B += s.acc_B;
-    w_mean += s.omega_B;
-  }
-  f_B /= static_cast<double>(init_imu_.size());
-  w_mean /= static_cast<double>(init_imu_.size());
-  double w_dev = 0.0;
-  for (const auto& s : init_imu_) w_dev = std::max(w_dev, (s.omega_B - w_mean).norm());
-  if (f_B.norm() < 0.5 * imu_config_.gravity) {
-    spdlog::warn("wio: mean specific force {:.2f} m/s^2 is far from gravity; initialization postponed", f_B.norm());
+  const ImuWindowAverage avg = averageImuWindow(init_imu_);
+  if (avg.acc_mean.norm() < 0.5 * imu_config_.gravity) {
+    spdlog::warn("wio: mean specific force {:.2f} m/s^2 is far from gravity; initialization postponed",
+                 avg.acc_mean.norm());
     init_imu_.erase(init_imu_.begin());
     return;
   }
   double max_speed = 0.0;
   for (const auto& w : init_wheel_) max_speed = std::max(max_speed, std::abs(w.v_forward));
-  const bool static_start = max_speed < config_.init_static_speed && w_mean.norm() < config_.init_static_gyro &&
-                            w_dev < config_.init_static_gyro;
+  const bool static_start = max_speed < config_.init_static_speed && gyroAtRest(avg, config_.init_static_gyro);
 
-  // While moving, the mean specific force also holds the mean acceleration; remove the
-  // part the wheel data sees (forward: speed change, lateral: speed x yaw rate).
-  Vec3 f_gravity_B = f_B;
-  if (!static_start && init_wheel_.size() >= 2 && init_wheel_.back().t - init_wheel_.front().t > 0.05) {
-    const WheelSample& w0 = init_wheel_.front();
-    const WheelSample& w1 = init_wheel_.back();
-    double v_mean = 0.0, yaw_rate_mean = 0.0;
-    for (const auto& w : init_wheel_) {
-      v_mean += w.v_forward;
-      yaw_rate_mean += w.yaw_rate;
-    }
-    v_mean *= config_.wheel_speed_scale / static_cast<double>(init_wheel_.size());
-    yaw_rate_mean /= static_cast<double>(init_wheel_.size());
-    const Vec3 a_O(config_.wheel_speed_scale * (w1.v_forward - w0.v_forward) / (w1.t - w0.t), v_mean * yaw_rate_mean, 0.0);
-    f_gravity_B = f_B - T_B_O_.linear() * a_O;
-  }
   // W: z up (against gravity), x along the wheel frame's forward axis on the horizontal.
-  const Vec3 z_B = f_gravity_B.normalized();         // W's z axis in B
-  const Vec3 fwd_B = T_B_O_.linear().col(0);         // wheel forward axis in B
-  Vec3 x_B = fwd_B - fwd_B.dot(z_B) * z_B;
-  if (x_B.norm() < 1e-3) x_B = z_B.unitOrthogonal();
-  x_B.normalize();
-  const Vec3 y_B = z_B.cross(x_B);
-  Mat3 R_W_B;
-  R_W_B.row(0) = x_B.transpose();
-  R_W_B.row(1) = y_B.transpose();
-  R_W_B.row(2) = z_B.transpose();
-
+  const Mat3 R_W_B = gravityAlignedRotation(static_start ? avg.acc_mean : gravityWhileMoving(avg.acc_mean),
+                                            T_B_O_.linear().col(0));
   WioState x;
   x.q_W_B = Quat(R_W_B);
-  x.bias.gyro = static_start ? w_mean : Vec3::Zero();
+  x.bias.gyro = static_start ? avg.gyro_mean : Vec3::Zero();
   if (!init_wheel_.empty()) {
     const WheelSample& w = init_wheel_.back();
     x.v_W = R_W_B * T_B_O_.linear() * Vec3(config_.wheel_speed_scale * w.v_forward, 0.0, 0.0);
     last_wheel_t_ = w.t;
   }
+  // Static: the bias is the mean of the averaged gyro, uncertain by its standard error
+  // (twice that, to stay conservative); init_sigma_gyro_bias caps it.
+  const double sigma_gyro_bias = static_start
+                                     ? std::min(config_.init_sigma_gyro_bias,
+                                                2.0 * avg.gyroBiasSigma(imu_config_.gyro_noise_density))
+                                     : std::max(config_.init_sigma_gyro_bias, 0.02);
+  ekf_.reset(x, initialCovariance(R_W_B, sigma_gyro_bias));
+  t_ = imu.t;
+  stats_.static_start = static_start;
+  initialized_ = true;
+  if (!static_start) {
+    spdlog::warn("wio: initialized while moving (wheel speed up to {:.2f} m/s, gyro {:.3f} rad/s): best-effort "
+                 "gravity from the mean specific force, gyro bias left at 0",
+                 max_speed, avg.gyro_mean.norm());
+  } else {
+    spdlog::info("wio: initialized at {:.3f} s from {} static IMU samples", imu.t, init_imu_.size());
+  }
+  startFiltering(imu);
+}
+
+Vec3 WheelInertialOdometry::gravityWhileMoving(const Vec3& f_mean_B) const {
+  // The mean specific force also holds the mean acceleration; remove the part the wheel
+  // data sees (forward: speed change, lateral: speed x yaw rate).
+  if (init_wheel_.size() < 2 || init_wheel_.back().t - init_wheel_.front().t <= 0.05) return f_mean_B;
+  const WheelSample& w0 = init_wheel_.front();
+  const WheelSample& w1 = init_wheel_.back();
+  double v_mean = 0.0, yaw_rate_mean = 0.0;
+  for (const auto& w : init_wheel_) {
+    v_mean += w.v_forward;
+    yaw_rate_mean += w.yaw_rate;
+  }
+  v_mean *= config_.wheel_speed_scale / static_cast<double>(init_wheel_.size());
+  yaw_rate_mean /= static_cast<double>(init_wheel_.size());
+  const Vec3 a_O(config_.wheel_speed_scale * (w1.v_forward - w0.v_forward) / (w1.t - w0.t), v_mean * yaw_rate_mean, 0.0);
+  return f_mean_B - T_B_O_.linear() * a_O;
+}
+
+WioEkf::Mat15 WheelInertialOdometry::initialCovariance(const Mat3& R_W_B, double sigma_gyro_bias) const {
   WioEkf::Mat15 P = WioEkf::Mat15::Zero();
   // Attitude uncertainty: roll and pitch about W's horizontal axes, yaw about z (W frame),
   // expressed for the right perturbation: Sigma_B = R^T Sigma_W R.
@@ -317,23 +326,11 @@ void WheelInertialOdometry::tryInitialize(const ImuSample& imu) {
   P.block<3, 3>(3, 3) = Mat3::Identity() * config_.init_sigma_velocity * config_.init_sigma_velocity;
   P.block<3, 3>(6, 6) = Mat3::Identity() * 1e-6;
   P.block<3, 3>(9, 9) = Mat3::Identity() * config_.init_sigma_accel_bias * config_.init_sigma_accel_bias;
-  // Static: the bias is the mean of the averaged gyro, uncertain by the white noise over
-  // the averaging span (twice that, to stay conservative); init_sigma_gyro_bias caps it.
-  const double span = std::max(init_imu_.back().t - init_imu_.front().t, 1e-3);
-  const double sbg = static_start ? std::min(config_.init_sigma_gyro_bias, 2.0 * imu_config_.gyro_noise_density / std::sqrt(span))
-                                  : std::max(config_.init_sigma_gyro_bias, 0.02);
-  P.block<3, 3>(12, 12) = Mat3::Identity() * sbg * sbg;
-  ekf_.reset(x, P);
-  t_ = imu.t;
-  stats_.static_start = static_start;
-  initialized_ = true;
-  if (!static_start) {
-    spdlog::warn("wio: initialized while moving (wheel speed up to {:.2f} m/s, gyro {:.3f} rad/s): best-effort "
-                 "gravity from the mean specific force, gyro bias left at 0",
-                 max_speed, w_mean.norm());
-  } else {
-    spdlog::info("wio: initialized at {:.3f} s from {} static IMU samples", imu.t, init_imu_.size());
-  }
+  P.block<3, 3>(12, 12) = Mat3::Identity() * sigma_gyro_bias * sigma_gyro_bias;
+  return P;
+}
+
+void WheelInertialOdometry::startFiltering(const ImuSample& imu) {
   // Wheel samples that arrived during the initialization and are newer than it wait.
   for (const auto& w : init_wheel_) {
     if (w.t > t_) pending_wheel_.push_back(w);

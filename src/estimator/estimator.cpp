@@ -44,7 +44,7 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       callbacks(std::move(cb)),
       g_W(0.0, 0.0, -c.imu.gravity),
       // A gap is an interval much longer than the nominal period (but at least 50 ms / 0.25 s).
-      imu_guard("IMU", std::max(0.05, 10.0 / c.imu.rate)),
+      imu_guard("IMU", ImuGapRule::fromConfig(c.imu).max_interval),
       lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),
       wheel_guard("wheel", 0.5),
       gicp(c.gicp),
@@ -71,8 +71,7 @@ Estimator::~Estimator() = default;
 void Estimator::addImu(const ImuSample& s) {
   Impl& d = *impl_;
   if (d.imu_guard.check(s.t, isFinite(s)) != InputVerdict::kAccept) return;
-  const double sat_a = d.config.imu.accel_saturation, sat_w = d.config.imu.gyro_saturation;
-  if (s.acc_B.cwiseAbs().maxCoeff() >= sat_a || s.omega_B.cwiseAbs().maxCoeff() >= sat_w) {
+  if (ImuSaturationRule::fromConfig(d.config.imu).saturated(s)) {
     d.updateHealth(s.t, "IMU saturated", HealthState::kWarn);
   }
   if (d.imu_guard.stats().in_gap) d.updateHealth(s.t, "IMU gap", HealthState::kWarn);

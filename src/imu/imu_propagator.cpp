@@ -80,7 +80,7 @@ PropagateStatus ImuPropagator::propagate(const ImuSample& s) {
 
   omega_B_ = s.omega_B - bias_.gyro;
   last_ = s;
-  if (dt > options_.max_dt) {
+  if (ImuGapRule{options_.max_dt}.isGap(dt)) {
     spdlog::warn("ImuPropagator: {:.3f} s between IMU samples at t = {:.6f} (max {:.3f} s); integrated best-effort", dt,
                  s.t, options_.max_dt);
     return PropagateStatus::kGap;

@@ -14,9 +14,8 @@ bool shouldLog(std::size_t count) { return count <= 5 || count % 1000 == 0; }
 }  // namespace
 
 std::string ImuCheckLimits::validate() const {
-  if (!(rate > 0.0)) return "rate must be > 0";
-  if (!(gap_factor > 1.0)) return "gap_factor must be > 1";
-  if (!(accel_saturation > 0.0) || !(gyro_saturation > 0.0)) return "saturation limits must be > 0";
+  if (!(gap.max_interval > 0.0)) return "gap max_interval must be > 0";
+  if (!(saturation.accel > 0.0) || !(saturation.gyro > 0.0)) return "saturation limits must be > 0";
   return "";
 }
 
@@ -45,12 +44,12 @@ ImuSampleCheck checkImuSample(const ImuSample& s, const ImuSample* previous, con
       c.issues |= kImuDuplicate;
     } else if (c.dt < 0.0) {
       c.issues |= kImuOutOfOrder;
-    } else if (c.dt > limits.maxInterval()) {
+    } else if (limits.gap.isGap(c.dt)) {
       c.issues |= kImuGap;
     }
   }
-  if (s.acc_B.cwiseAbs().maxCoeff() >= limits.accel_saturation) c.issues |= kImuAccelSaturated;
-  if (s.omega_B.cwiseAbs().maxCoeff() >= limits.gyro_saturation) c.issues |= kImuGyroSaturated;
+  if (limits.saturation.accelSaturated(s.acc_B)) c.issues |= kImuAccelSaturated;
+  if (limits.saturation.gyroSaturated(s.omega_B)) c.issues |= kImuGyroSaturated;
   return c;
 }
 

@@ -37,43 +37,72 @@ Mat3 gravityAlignedRotation(const Vec3& f_B) {
   return (Eigen::AngleAxisd(pitch, Vec3::UnitY()) * Eigen::AngleAxisd(roll, Vec3::UnitX())).toRotationMatrix();
 }
 
-StaticInitResult estimateStaticInit(const std::vector<ImuSample>& samples, const InitConfig& config, double gravity) {
-  StaticInitResult r;
+Mat3 gravityAlignedRotation(const Vec3& f_B, const Vec3& forward_B) {
+  const Vec3 z_B = f_B.normalized();  // W's z axis in B
+  Vec3 x_B = forward_B - forward_B.dot(z_B) * z_B;
+  if (x_B.norm() < 1e-3) x_B = z_B.unitOrthogonal();
+  x_B.normalize();
+  const Vec3 y_B = z_B.cross(x_B);
+  Mat3 R_W_B;
+  R_W_B.row(0) = x_B.transpose();
+  R_W_B.row(1) = y_B.transpose();
+  R_W_B.row(2) = z_B.transpose();
+  return R_W_B;
+}
+
+ImuWindowAverage averageImuWindow(const std::vector<ImuSample>& samples) {
+  ImuWindowAverage a;
   std::vector<Vec3> acc, gyro;
   acc.reserve(samples.size());
   gyro.reserve(samples.size());
-  double t_min = 0.0, t_max = 0.0;
   for (const ImuSample& s : samples) {
     if (!finiteSample(s)) {
-      ++r.num_rejected;
+      ++a.num_rejected;
       continue;
     }
-    if (acc.empty()) t_min = t_max = s.t;
-    t_min = std::min(t_min, s.t);
-    t_max = std::max(t_max, s.t);
+    if (acc.empty()) a.t_first = a.t_last = s.t;
+    a.t_first = std::min(a.t_first, s.t);
+    a.t_last = std::max(a.t_last, s.t);
     acc.push_back(s.acc_B);
     gyro.push_back(s.omega_B);
   }
-  r.num_samples = acc.size();
-  r.t = t_max;
-  r.duration = acc.empty() ? 0.0 : t_max - t_min;
-  if (acc.size() < 2 || r.duration + 1e-9 < config.static_duration) {
+  a.num_samples = acc.size();
+  if (acc.empty()) return a;
+  for (std::size_t k = 0; k < acc.size(); ++k) {
+    a.acc_mean += acc[k];
+    a.gyro_mean += gyro[k];
+  }
+  a.acc_mean /= static_cast<double>(acc.size());
+  a.gyro_mean /= static_cast<double>(gyro.size());
+  a.gyro_std = maxAxisStd(gyro, a.gyro_mean);
+  a.accel_std = maxAxisStd(acc, a.acc_mean);
+  for (const Vec3& w : gyro) a.gyro_max_deviation = std::max(a.gyro_max_deviation, (w - a.gyro_mean).norm());
+  return a;
+}
+
+bool gyroAtRest(const ImuWindowAverage& average, double max_rate) {
+  return average.gyro_mean.norm() < max_rate && average.gyro_max_deviation < max_rate;
+}
+
+StaticInitResult estimateStaticInit(const std::vector<ImuSample>& samples, const InitConfig& config, double gravity) {
+  StaticInitResult r;
+  const ImuWindowAverage a = averageImuWindow(samples);
+  r.num_rejected = a.num_rejected;
+  r.num_samples = a.num_samples;
+  r.t = a.t_last;
+  r.duration = a.duration();
+  if (a.num_samples < 2 || r.duration + 1e-9 < config.static_duration) {
     std::ostringstream m;
     m << "not enough IMU data: " << r.num_samples << " finite samples over " << r.duration << " s (need "
       << config.static_duration << " s)";
     r.message = m.str();
     return r;
   }
-  Vec3 acc_mean = Vec3::Zero(), gyro_mean = Vec3::Zero();
-  for (std::size_t k = 0; k < acc.size(); ++k) {
-    acc_mean += acc[k];
-    gyro_mean += gyro[k];
-  }
-  acc_mean /= static_cast<double>(acc.size());
-  gyro_mean /= static_cast<double>(gyro.size());
+  const Vec3& acc_mean = a.acc_mean;
+  const Vec3& gyro_mean = a.gyro_mean;
   r.accel_mean_norm = acc_mean.norm();
-  r.gyro_std = maxAxisStd(gyro, gyro_mean);
-  r.accel_std = maxAxisStd(acc, acc_mean);
+  r.gyro_std = a.gyro_std;
+  r.accel_std = a.accel_std;
   if (!(r.accel_mean_norm > 1e-6)) {
     r.message = "mean specific force is zero: gravity direction undefined (free fall or a dead accelerometer)";
     spdlog::warn("static init: {}", r.message);

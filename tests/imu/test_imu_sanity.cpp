@@ -9,15 +9,15 @@ namespace {
 ImuSample at(double t, double ax = 0.0, double wz = 0.0) { return ImuSample{t, Vec3(ax, 0.0, 9.81), Vec3(0, 0, wz)}; }
 
 TEST(ImuSanity, ClassifiesEachIssue) {
-  const ImuCheckLimits lim;  // 200 Hz, gap above 12.5 ms
+  const ImuCheckLimits lim;  // gap above 50 ms
   const ImuSample prev = at(1.0);
   EXPECT_EQ(checkImuSample(at(1.005), &prev, lim).issues, 0u);
   EXPECT_NEAR(checkImuSample(at(1.005), &prev, lim).dt, 0.005, 1e-12);
   EXPECT_EQ(checkImuSample(at(1.0), &prev, lim).issues, static_cast<std::uint32_t>(kImuDuplicate));
   EXPECT_EQ(checkImuSample(at(1.0 + 5e-10), &prev, lim).issues, static_cast<std::uint32_t>(kImuDuplicate));
   EXPECT_EQ(checkImuSample(at(0.99), &prev, lim).issues, static_cast<std::uint32_t>(kImuOutOfOrder));
-  EXPECT_EQ(checkImuSample(at(1.012), &prev, lim).issues, 0u);
-  EXPECT_EQ(checkImuSample(at(1.013), &prev, lim).issues, static_cast<std::uint32_t>(kImuGap));
+  EXPECT_EQ(checkImuSample(at(1.049), &prev, lim).issues, 0u);
+  EXPECT_EQ(checkImuSample(at(1.051), &prev, lim).issues, static_cast<std::uint32_t>(kImuGap));
   EXPECT_EQ(checkImuSample(at(1.5), &prev, lim).issues, static_cast<std::uint32_t>(kImuGap));
   EXPECT_EQ(checkImuSample(at(1.005, -160.0), &prev, lim).issues, static_cast<std::uint32_t>(kImuAccelSaturated));
   EXPECT_EQ(checkImuSample(at(1.005, 159.9), &prev, lim).issues, 0u);
@@ -40,12 +40,15 @@ TEST(ImuSanity, LimitsFromConfigAndValidation) {
   cfg.rate = 100.0;
   cfg.accel_saturation = 80.0;
   const ImuCheckLimits lim = ImuCheckLimits::fromConfig(cfg);
-  EXPECT_DOUBLE_EQ(lim.rate, 100.0);
-  EXPECT_DOUBLE_EQ(lim.accel_saturation, 80.0);
-  EXPECT_DOUBLE_EQ(lim.maxInterval(), 0.025);
+  EXPECT_DOUBLE_EQ(lim.saturation.accel, 80.0);
+  EXPECT_DOUBLE_EQ(lim.saturation.gyro, cfg.gyro_saturation);
+  EXPECT_DOUBLE_EQ(lim.maxInterval(), 0.1);  // ten periods at 100 Hz
   EXPECT_EQ(lim.validate(), "");
   ImuCheckLimits bad;
-  bad.gap_factor = 0.5;
+  bad.gap.max_interval = 0.0;
+  EXPECT_NE(bad.validate(), "");
+  bad = ImuCheckLimits{};
+  bad.saturation.gyro = -1.0;
   EXPECT_NE(bad.validate(), "");
 }
 

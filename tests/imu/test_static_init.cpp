@@ -122,6 +122,55 @@ TEST(StaticInit, SkipsNonFiniteSamples) {
   EXPECT_TRUE(r.R_W_B.allFinite());
 }
 
+TEST(StaticInit, GravityAlignedRotationWithAForwardAxis) {
+  // W's x along the body axis projected on the horizontal, W's z against gravity.
+  const Mat3 R = rpy(0.3, -0.2, 0.8);
+  const Vec3 f_B = R.transpose() * Vec3(0, 0, kG);
+  const Vec3 forward_B(1.0, 0.0, 0.0);
+  const Mat3 est = gravityAlignedRotation(f_B, forward_B);
+  EXPECT_LT((est * est.transpose() - Mat3::Identity()).norm(), 1e-12);
+  EXPECT_NEAR(est.determinant(), 1.0, 1e-12);
+  EXPECT_LT((est * f_B.normalized() - Vec3::UnitZ()).norm(), 1e-12);
+  const Vec3 fwd_W = est * forward_B;
+  EXPECT_NEAR(fwd_W.y(), 0.0, 1e-12);
+  EXPECT_GT(fwd_W.x(), 0.0);
+  // Roll and pitch as the yaw-0 rotation: the two differ by a rotation about z only.
+  const Mat3 D = est * gravityAlignedRotation(f_B).transpose();
+  EXPECT_LT((D * Vec3::UnitZ() - Vec3::UnitZ()).norm(), 1e-12);
+  // A vertical forward axis: any horizontal x, still a rotation with z up.
+  const Mat3 up = gravityAlignedRotation(Vec3(0, 0, kG), Vec3(0, 0, 1));
+  EXPECT_LT((up * up.transpose() - Mat3::Identity()).norm(), 1e-12);
+  EXPECT_LT((up.row(2).transpose() - Vec3::UnitZ()).norm(), 1e-12);
+}
+
+TEST(StaticInit, WindowAverageGyroAtRestAndBiasSigma) {
+  const Vec3 bg(0.01, -0.02, 0.005);
+  const double sigma = 0.0002 * std::sqrt(200.0);  // default density at 200 Hz
+  auto samples = restingSamples(Mat3::Identity(), bg, 1.0, 0.01, sigma, 5, 2.0);
+  samples[3].acc_B.y() = NAN;
+  const ImuWindowAverage a = averageImuWindow(samples);
+  EXPECT_EQ(a.num_samples, samples.size() - 1);
+  EXPECT_EQ(a.num_rejected, 1u);
+  EXPECT_DOUBLE_EQ(a.t_first, 2.0);
+  EXPECT_DOUBLE_EQ(a.t_last, samples.back().t);
+  EXPECT_NEAR(a.duration(), 1.0, 1e-9);
+  EXPECT_LT((a.gyro_mean - bg).norm(), 6e-4);
+  EXPECT_GT(a.gyro_max_deviation, a.gyro_std);  // the largest deviation, not the std
+  // Standard error of the mean rate: density / sqrt(duration); the duration floored at 1 ms.
+  EXPECT_NEAR(a.gyroBiasSigma(0.0002), 0.0002, 1e-9);
+  ImuWindowAverage one;
+  one.num_samples = 1;
+  EXPECT_NEAR(one.gyroBiasSigma(0.0002), 0.0002 / std::sqrt(1e-3), 1e-12);
+  // At rest: |mean| and every deviation below the limit (strictly).
+  EXPECT_TRUE(gyroAtRest(a, 0.05));
+  EXPECT_FALSE(gyroAtRest(a, a.gyro_max_deviation));
+  ImuWindowAverage turning = a;
+  turning.gyro_mean = Vec3(0.0, 0.0, 0.06);
+  EXPECT_FALSE(gyroAtRest(turning, 0.05));
+  EXPECT_EQ(averageImuWindow({}).num_samples, 0u);
+  EXPECT_EQ(averageImuWindow({}).duration(), 0.0);
+}
+
 TEST(StaticInitializer, WaitsForTheWindowThenReportsOnce) {
   InitConfig cfg;
   cfg.static_duration = 1.0;

@@ -14,8 +14,9 @@
 /// sample before it (a short history is kept) and replays the IMU samples since (outputs
 /// already returned are not revised). Older wheel samples, IMU samples that go back in
 /// time or repeat a stamp, and non-finite samples are dropped, counted and logged. IMU
-/// gaps are bridged in max_imu_step steps and flagged. A filter whose state turns
-/// non-finite restarts its initialization.
+/// gaps (the imu module's gap rule, ImuGapRule::fromConfig of the imu section) are
+/// bridged in max_imu_step steps holding the last measurement, and flagged (health kWarn
+/// for 1 s). A filter whose state turns non-finite restarts its initialization.
 #include <cstddef>
 #include <deque>
 #include <optional>
@@ -25,13 +26,14 @@
 #include "lion/config/sensor_config.h"
 #include "lion/config/wio_config.h"
 #include "lion/core/types.h"
+#include "lion/imu/imu_limits.h"
 
 namespace lion {
 
 struct WioStats {
   std::size_t imu_used = 0;
   std::size_t imu_dropped = 0;       ///< out of order, repeated stamp or non-finite
-  std::size_t imu_gaps = 0;          ///< intervals longer than max_imu_gap
+  std::size_t imu_gaps = 0;          ///< gaps by the IMU gap rule (imu_limits.h)
   std::size_t wheel_used = 0;
   std::size_t wheel_dropped = 0;     ///< too old or non-finite
   std::size_t wheel_gated = 0;       ///< rejected by the innovation gate
@@ -61,7 +63,17 @@ class WheelInertialOdometry {
   double time() const { return t_; }
 
  private:
+  /// Collects IMU samples until they span init_duration, then initializes the filter from
+  /// their average (imu/static_init.h): attitude from gravity with W's x along the wheel
+  /// forward axis, gyro bias at a static start (wheel speed below init_static_speed, rate
+  /// at rest: gyroAtRest with init_static_gyro).
   void tryInitialize(const ImuSample& imu);
+  /// Gravity in B from the mean specific force of a moving start, less the mean
+  /// acceleration the wheel samples of the initialization show (if they span > 0.05 s).
+  Vec3 gravityWhileMoving(const Vec3& f_mean_B) const;
+  WioEkf::Mat15 initialCovariance(const Mat3& R_W_B, double sigma_gyro_bias) const;
+  /// After the initialization: queues the newer wheel samples, starts the replay history.
+  void startFiltering(const ImuSample& imu);
   void restart(const char* reason);
   /// One IMU sample after the initialization; replay: no stats, no logs.
   void processImu(const ImuSample& imu, bool replay);
@@ -83,6 +95,7 @@ class WheelInertialOdometry {
 
   WioConfig config_;
   ImuConfig imu_config_;
+  ImuGapRule imu_gap_;
   Pose T_B_O_;
   WioEkf ekf_;
   WioStats stats_;

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "lion/core/types.h"
+#include "lion/imu/imu_limits.h"
 #include "lion/imu/nav_state.h"
 #include "lion/imu/preintegration.h"
 #include "lion/imu/preintegration_step.h"
@@ -32,7 +33,9 @@ struct ImuPropagatorOptions {
   ImuNoise noise;
   Vec3 g_W = Vec3(0.0, 0.0, -9.81);  ///< gravity in W [m/s^2]
   bool interpolate = true;           ///< midpoint reading (see above); false: hold the newest sample
-  double max_dt = 0.05;              ///< longer sample intervals are integrated but reported as kGap [s]
+  /// Sample intervals longer than this are integrated but reported as kGap [s]: the gap
+  /// rule's threshold (ImuGapRule::fromConfig(imu).max_interval).
+  double max_dt = 0.05;
 
   /// "" when valid, else what is wrong.
   std::string validate() const;

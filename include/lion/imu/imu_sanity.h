@@ -6,9 +6,9 @@
 ///   kNonFinite        NaN/Inf in t, acc or omega                      -> reject
 ///   kDuplicate        |dt| <= 1 ns                                    -> reject
 ///   kOutOfOrder       dt < -1 ns                                      -> reject
-///   kGap              dt > gap_factor / rate                          -> usable, flagged
-///   kAccelSaturated   any axis |acc_B| >= accel_saturation            -> usable, flagged
-///   kGyroSaturated    any axis |omega_B| >= gyro_saturation           -> usable, flagged
+///   kGap              ImuGapRule: dt > max_interval                   -> usable, flagged
+///   kAccelSaturated   ImuSaturationRule: any axis |acc_B| >= accel    -> usable, flagged
+///   kGyroSaturated    ImuSaturationRule: any axis |omega_B| >= gyro   -> usable, flagged
 /// ("usable" = may be integrated; what a gap or saturation means for the output is the
 /// estimator's decision.)
 #include <cstddef>
@@ -18,6 +18,7 @@
 
 #include "lion/config/sensor_config.h"
 #include "lion/core/types.h"
+#include "lion/imu/imu_limits.h"
 
 namespace lion {
 
@@ -30,21 +31,16 @@ enum ImuIssue : std::uint32_t {
   kImuGyroSaturated = 1u << 5,
 };
 
+/// The gap and saturation rules (imu_limits.h) a sample is checked against.
 struct ImuCheckLimits {
-  double rate = 200.0;              ///< nominal rate [Hz]
-  double gap_factor = 2.5;          ///< a gap is an interval longer than gap_factor / rate
-  double accel_saturation = 160.0;  ///< per-axis |acc_B| at or above is saturated [m/s^2]
-  double gyro_saturation = 34.9;    ///< per-axis |omega_B| at or above is saturated [rad/s]
+  ImuGapRule gap;
+  ImuSaturationRule saturation;
 
-  /// rate and saturation limits from the imu config section (gap_factor keeps its default).
+  /// Both rules from the imu config section.
   static ImuCheckLimits fromConfig(const ImuConfig& imu) {
-    ImuCheckLimits l;
-    l.rate = imu.rate;
-    l.accel_saturation = imu.accel_saturation;
-    l.gyro_saturation = imu.gyro_saturation;
-    return l;
+    return ImuCheckLimits{ImuGapRule::fromConfig(imu), ImuSaturationRule::fromConfig(imu)};
   }
-  double maxInterval() const { return gap_factor / rate; }  ///< [s]
+  double maxInterval() const { return gap.max_interval; }  ///< [s]
   std::string validate() const;
 };
 

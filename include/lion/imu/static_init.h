@@ -1,9 +1,15 @@
 #pragma once
-/// Static initialization from a window of IMU samples (InitConfig::static_duration):
-/// gravity direction -> initial R_W_B (roll and pitch; yaw 0; gravity along -z of W),
-/// gyroscope bias = mean angular rate, accelerometer-magnitude check. A start while moving
-/// (per-axis std of the rate or of the specific force above the config thresholds) is
-/// flagged and logged; its gravity estimate is best effort (the mean specific force).
+/// Static initialization from a window of IMU samples: the window's average
+/// (averageImuWindow: mean specific force and rate, their spread), the gravity direction ->
+/// initial R_W_B (roll and pitch; yaw 0, or a body axis as W's x: gravityAlignedRotation),
+/// gyroscope bias = mean angular rate with its standard error (ImuWindowAverage::
+/// gyroBiasSigma), accelerometer-magnitude check, and two moving-start tests: per-axis std
+/// of the rate and of the specific force (estimateStaticInit, LION) or the rate's distance
+/// from zero and from its mean (gyroAtRest, the wheel-inertial odometry, which adds its
+/// wheel speed). A start while moving is flagged and logged; its gravity estimate is best
+/// effort (the mean specific force).
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <deque>
 #include <optional>
@@ -15,6 +21,33 @@
 #include "lion/imu/nav_state.h"
 
 namespace lion {
+
+/// Mean and spread of the finite samples of an IMU window.
+struct ImuWindowAverage {
+  std::size_t num_samples = 0;      ///< finite samples averaged
+  std::size_t num_rejected = 0;     ///< non-finite samples skipped
+  double t_first = 0.0, t_last = 0.0;  ///< earliest and latest finite stamp [s]
+  Vec3 acc_mean = Vec3::Zero();     ///< mean specific force [m/s^2]
+  Vec3 gyro_mean = Vec3::Zero();    ///< mean angular rate [rad/s]
+  double gyro_std = 0.0;            ///< largest per-axis std of the angular rate [rad/s]
+  double accel_std = 0.0;           ///< largest per-axis std of the specific force [m/s^2]
+  double gyro_max_deviation = 0.0;  ///< largest |omega_B - gyro_mean| of a sample [rad/s]
+
+  double duration() const { return num_samples == 0 ? 0.0 : t_last - t_first; }  ///< [s]
+  /// Standard error of gyro_mean as the estimate of a constant gyro bias under white rate
+  /// noise of this density [rad/s/sqrt(Hz)]: density / sqrt(duration), the duration floored
+  /// at 1 ms [rad/s].
+  double gyroBiasSigma(double gyro_noise_density) const {
+    return gyro_noise_density / std::sqrt(std::max(duration(), 1e-3));
+  }
+};
+
+/// Averages the samples in the order given (non-finite ones skipped and counted).
+ImuWindowAverage averageImuWindow(const std::vector<ImuSample>& samples);
+
+/// Moving-start test on the rate alone: at rest when |gyro_mean| < max_rate and every
+/// sample is within max_rate of the mean (gyro_max_deviation < max_rate) [rad/s].
+bool gyroAtRest(const ImuWindowAverage& average, double max_rate);
 
 struct StaticInitResult {
   bool valid = false;               ///< enough finite samples spanning static_duration: estimates usable
@@ -44,6 +77,11 @@ StaticInitResult estimateStaticInit(const std::vector<ImuSample>& samples, const
 /// Roll/pitch rotation R_W_B (yaw 0) that maps the measured specific-force direction f_B of a
 /// body at rest onto +z of W (i.e. gravity onto -z). f_B must be non-zero.
 Mat3 gravityAlignedRotation(const Vec3& f_B);
+
+/// R_W_B with W's z along f_B (against gravity) and W's x along the body axis forward_B
+/// projected on the horizontal (any horizontal axis when forward_B is nearly vertical).
+/// f_B must be non-zero.
+Mat3 gravityAlignedRotation(const Vec3& f_B, const Vec3& forward_B);
 
 /// Keeps the newest samples spanning config.static_duration and estimates once they do
 /// (samples not after the newest one and non-finite ones are skipped); then done().
