@@ -313,12 +313,12 @@ std::string costSection(const std::vector<RunSpec>& specs, const Table1Options& 
   return md.str();
 }
 
-/// The methods of each run ranked by t(%), beside the paper's ranking of the same methods
+/// The methods of each run ordered by t(%), beside the paper's order of the same methods
 /// (a comparison, not a pass/fail test): printed, and returned as a markdown section.
-std::string rankingSection(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
+std::string orderingSection(const std::vector<RunSpec>& specs, const Table1Options& o, const Cells& cells) {
   std::ostringstream md;
-  md << "\n## Ranking by t(%) (ours; the paper's)\n\n";
-  std::printf("\nranking by t(%%) (ours; the paper's):\n");
+  md << "\n## Ordering by t(%) (ours; the paper's)\n\n";
+  std::printf("\nordering by t(%%) (ours; the paper's):\n");
   for (std::size_t r = 0; r < specs.size(); ++r) {
     std::vector<std::pair<double, std::string>> ours, paper;
     for (const auto& m : o.methods) {
@@ -361,7 +361,7 @@ bool runTable1(const Table1Options& o) {
   printTable(specs, o, cells);
   std::string md = markdownTable(specs, o, cells);
   md += costSection(specs, o, cells);
-  md += rankingSection(specs, o, cells);
+  md += orderingSection(specs, o, cells);
   md += "\nTotal wall time: " + fmt("%.0f", total_wall) + " s\n";
   std::printf("\ntotal wall time %.0f s; wrote %s/table1.md and %s/table1.csv\n", total_wall, o.out_dir.c_str(),
               o.out_dir.c_str());

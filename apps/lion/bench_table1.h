@@ -19,8 +19,8 @@ struct Table1Options {
   std::string config_overlay;   ///< YAML read over each run's calibration config ("" = none)
 };
 
-/// Runs everything and prints the table, the cost per run and each run's methods ranked by
-/// t(%) beside the paper's ranking; returns false when a run failed.
+/// Runs everything and prints the table, the cost per run and each run's methods ordered by
+/// t(%) beside the paper's order; returns false when a run failed.
 bool runTable1(const Table1Options& options);
 
 }  // namespace lion::cli
