@@ -35,6 +35,11 @@ WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuC
   validateConfig(config_);
   validateConfig(imu_config_);
   ekf_.setHeadingLocked(!config_.velocity_updates_heading);
+  if (config_.max_imu_gap != WioConfig{}.max_imu_gap) {
+    spdlog::warn("wio: wio.max_imu_gap {:.3f} s is not used: IMU gaps follow the imu rule (longer than {:.3f} s at "
+                 "imu.rate {:.1f} Hz)",
+                 config_.max_imu_gap, imu_gap_.max_interval, imu_config_.rate);
+  }
 }
 
 HealthState WheelInertialOdometry::health() const {
