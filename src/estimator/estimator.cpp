@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "estimator_impl.h"
+#include "lion/imu/imu_limits.h"
 #include "lion/imu/imu_noise_config.h"
 
 namespace lion {
@@ -33,7 +34,7 @@ ImuPropagatorOptions propagatorOptions(const LionConfig& c) {
   ImuPropagatorOptions o;
   o.noise = imuNoiseFromConfig(c.imu);
   o.g_W = Vec3(0.0, 0.0, -c.imu.gravity);
-  o.max_dt = std::max(0.05, 10.0 / c.imu.rate);
+  o.max_dt = ImuGapRule::fromConfig(c.imu).max_interval;
   return o;
 }
 }  // namespace
@@ -44,7 +45,7 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       callbacks(std::move(cb)),
       g_W(0.0, 0.0, -c.imu.gravity),
       // A gap is an interval much longer than the nominal period (but at least 50 ms / 0.25 s).
-      imu_guard("IMU", std::max(0.05, 10.0 / c.imu.rate)),
+      imu_guard("IMU", ImuGapRule::fromConfig(c.imu).max_interval),
       lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),
       wheel_guard("wheel", 0.5),
       gicp(c.gicp),
@@ -69,8 +70,7 @@ Estimator::~Estimator() = default;
 void Estimator::addImu(const ImuSample& s) {
   Impl& d = *impl_;
   if (d.imu_guard.check(s.t, isFinite(s)) != InputVerdict::kAccept) return;
-  const double sat_a = d.config.imu.accel_saturation, sat_w = d.config.imu.gyro_saturation;
-  if (s.acc_B.cwiseAbs().maxCoeff() >= sat_a || s.omega_B.cwiseAbs().maxCoeff() >= sat_w) {
+  if (ImuSaturationRule::fromConfig(d.config.imu).saturated(s)) {
     d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuSaturated);
   }
   if (d.imu_guard.stats().in_gap) d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuGap);
