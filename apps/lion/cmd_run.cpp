@@ -124,7 +124,7 @@ struct WioRun {
 
 void runWio(const RunOptions& o, const lion::LionConfig& config, lion::BagReader& reader) {
   lion::cli::RunWriter writer(o.out, false);
-  WioRun run{lion::WheelInertialOdometry(config.wio, config.imu), writer};
+  WioRun run{lion::WheelInertialOdometry(config.wio, config.imu, config.wheel), writer};
   const auto [span, wall] = feedBag(reader, run, o.max_duration);
   writer.close();
   const lion::WioStats& st = run.wio.stats();

@@ -47,7 +47,7 @@ class TimedMethod {
  public:
   TimedMethod(const std::string& method, const LionConfig& config, RunWriter& writer) : writer_(writer) {
     if (method == "wio") {
-      wio_ = std::make_unique<WheelInertialOdometry>(config.wio, config.imu);
+      wio_ = std::make_unique<WheelInertialOdometry>(config.wio, config.imu, config.wheel);
     } else if (method == "hero") {
       hero::HeroCallbacks cb;
       cb.lion = callbacks(false);

@@ -15,12 +15,21 @@ class RosParamOverride {
       : nh_(nh), prefix_(std::move(prefix)), applied_(applied) {}
 
   template <class T>
-  void operator()(const char* key, T& value, const cfg::Constraint& = {}) {
+  void operator()(const char* key, T& value, const cfg::Constraint& = {}, const char* /*doc*/ = "") {
     const std::string name = prefix_.empty() ? key : prefix_ + "/" + key;
     bool set = false;
     if constexpr (cfg::kIsSection<T>) {
       RosParamOverride sub(nh_, name, applied_);
       value.visit(sub);
+    } else if constexpr (cfg::kIsEnum<T>) {
+      std::string s;
+      if ((set = nh_.getParam(name, s))) value = cfg::enumFromName<T>(name, s);
+    } else if constexpr (cfg::kIsEnumList<T>) {
+      std::vector<std::string> names;
+      if ((set = nh_.getParam(name, names))) {
+        value.clear();
+        for (const auto& s : names) value.push_back(cfg::enumFromName<typename T::value_type>(name, s));
+      }
     } else if constexpr (std::is_same_v<T, bool>) {
       set = nh_.getParam(name, value);
     } else if constexpr (std::is_integral_v<T>) {

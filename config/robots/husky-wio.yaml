@@ -10,12 +10,12 @@ imu:
   accel_random_walk: 1.0e-3
 wheel:
   topic: /husky_velocity_controller/odom
-wio:
-  max_imu_gap: 0.2                 # 30 Hz IMU
-  max_imu_step: 0.034
-  wheel_timeout: 0.5
   # base_link in the IMU frame: the inverse of robot_localization's static transform
   # base_link -> imu_link (0 -0.3 0.52, yaw -pi/2, roll pi/2).
   T_B_wheel:
     translation: [-0.3, -0.52, 0.0]
     rotation_xyzw: [-0.5, 0.5, 0.5, 0.5]
+wio:
+  max_imu_gap: 0.2                 # 30 Hz IMU
+  max_imu_step: 0.034
+  wheel_timeout: 0.5

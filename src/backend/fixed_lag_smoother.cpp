@@ -127,8 +127,8 @@ bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from,
   }
   const Mat6 info = m.information / config_.lidar_covariance_scale;
   std::unique_ptr<ceres::LossFunction> loss;
-  if (config_.lidar_robust_kernel == "huber") loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
-  if (config_.lidar_robust_kernel == "cauchy") loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
+  if (config_.lidar_robust_kernel == RobustKernel::kHuber) loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
+  if (config_.lidar_robust_kernel == RobustKernel::kCauchy) loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
   addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, info), {from.pose, to.pose, T_B_L_}, std::move(loss));
   return true;
 }

@@ -22,14 +22,16 @@ bool finiteSample(const WheelSample& s) {
 
 }  // namespace
 
-WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuConfig& imu,
-                                             std::optional<Pose> T_B_wheel)
+WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuConfig& imu, const WheelConfig& wheel)
     : config_(config),
       imu_config_(imu),
-      T_B_O_(T_B_wheel ? *T_B_wheel : config.T_B_wheel.toPose()),
+      wheel_speed_scale_(wheel.speed_scale),
+      T_B_O_(wheel.T_B_wheel.toPose()),
       ekf_(imuNoiseFromConfig(imu), Vec3(0.0, 0.0, -imu.gravity), T_B_O_) {
   validateConfig(config_);
   validateConfig(imu_config_);
+  WheelConfig wheel_config = wheel;
+  validateConfig(wheel_config);
   ekf_.setHeadingLocked(!config_.velocity_updates_heading);
 }
 
@@ -189,13 +191,13 @@ void WheelInertialOdometry::applyWheel(const WheelSample& wheel, const Vec3& ome
   if (config_.nhc_at_imu_rate) {
     // Lateral and vertical are constrained at IMU rate: only the forward speed here.
     Eigen::Matrix<double, 1, 1> r, Rm;
-    r << config_.wheel_speed_scale * wheel.v_forward - v_O.x();
+    r << wheel_speed_scale_ * wheel.v_forward - v_O.x();
     Rm << var_v;
     const WioEkf::Mat15 mask = ekf_.headingLockMask();
     ekf_.update<1>(r, H_v.row(0), Rm, config_.wheel_gate_chi2, &applied,
                    config_.velocity_updates_heading ? nullptr : &mask);
   } else {
-    const Vec3 r(config_.wheel_speed_scale * wheel.v_forward - v_O.x(), -v_O.y(), -v_O.z());
+    const Vec3 r(wheel_speed_scale_ * wheel.v_forward - v_O.x(), -v_O.y(), -v_O.z());
     const Vec3 var(var_v, config_.nhc_sigma_lateral * config_.nhc_sigma_lateral,
                    config_.nhc_sigma_vertical * config_.nhc_sigma_vertical);
     const WioEkf::Mat15 mask = ekf_.headingLockMask();
@@ -284,9 +286,9 @@ void WheelInertialOdometry::tryInitialize(const ImuSample& imu) {
       v_mean += w.v_forward;
       yaw_rate_mean += w.yaw_rate;
     }
-    v_mean *= config_.wheel_speed_scale / static_cast<double>(init_wheel_.size());
+    v_mean *= wheel_speed_scale_ / static_cast<double>(init_wheel_.size());
     yaw_rate_mean /= static_cast<double>(init_wheel_.size());
-    const Vec3 a_O(config_.wheel_speed_scale * (w1.v_forward - w0.v_forward) / (w1.t - w0.t), v_mean * yaw_rate_mean, 0.0);
+    const Vec3 a_O(wheel_speed_scale_ * (w1.v_forward - w0.v_forward) / (w1.t - w0.t), v_mean * yaw_rate_mean, 0.0);
     f_gravity_B = f_B - T_B_O_.linear() * a_O;
   }
   // W: z up (against gravity), x along the wheel frame's forward axis on the horizontal.
@@ -306,7 +308,7 @@ void WheelInertialOdometry::tryInitialize(const ImuSample& imu) {
   x.bias.gyro = static_start ? w_mean : Vec3::Zero();
   if (!init_wheel_.empty()) {
     const WheelSample& w = init_wheel_.back();
-    x.v_W = R_W_B * T_B_O_.linear() * Vec3(config_.wheel_speed_scale * w.v_forward, 0.0, 0.0);
+    x.v_W = R_W_B * T_B_O_.linear() * Vec3(wheel_speed_scale_ * w.v_forward, 0.0, 0.0);
     last_wheel_t_ = w.t;
   }
   WioEkf::Mat15 P = WioEkf::Mat15::Zero();

@@ -53,11 +53,11 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
   imu_noise = imuNoiseFromConfig(c.imu);
   health.state = HealthState::kInitializing;
   health.reason = "waiting for static IMU data";
-  const int n = c.odometry.long_baseline_keyframes;
+  const int n = c.long_baseline.keyframes;
   // The older keyframe must still be in the window when the new one arrives, i.e. n - 1
   // keyframes before the previous one.
   if (n > 1 && static_cast<double>(n - 1) / c.lidar.rate >= c.smoother.window) {
-    spdlog::warn("odometry.long_baseline_keyframes {} at {} Hz reaches {:.2f} s back, beyond smoother.window {:.2f} s: "
+    spdlog::warn("long_baseline.keyframes {} at {} Hz reaches {:.2f} s back, beyond smoother.window {:.2f} s: "
                  "no long-baseline factor will be added",
                  n, c.lidar.rate, static_cast<double>(n) / c.lidar.rate, c.smoother.window);
   }
@@ -114,7 +114,7 @@ void Estimator::addLidar(const LidarScan& scan) {
 void Estimator::addWheel(const WheelSample& w) {
   Impl& d = *impl_;
   const InputVerdict v = d.wheel_guard.check(w.t, isFinite(w));
-  if (v == InputVerdict::kAccept && (d.config.odometry.wheel_factor || d.config.odometry.zero_velocity_update)) {
+  if (v == InputVerdict::kAccept && (d.config.wheel_factor.enabled || d.config.zero_velocity.enabled)) {
     d.wheel.push_back(w);
     while (d.wheel.size() > 2 && d.wheel.front().t < w.t - 2.0) d.wheel.pop_front();
   }

@@ -37,7 +37,7 @@ struct Estimator::Impl {
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   bool no_imu_mode = false;              ///< scan-to-scan on a bag without IMU
   std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (wheel factor, zero-velocity update)
-  /// The slip gate's reference (odometry.wheel_gate_speed): the last keyframe with a wheel
+  /// The slip gate's reference (wheel_factor.gate_speed): the last keyframe with a wheel
   /// factor and the forward-speed change the IMU integrated since (IMU prediction minus the
   /// smoothed state it started from, summed over the keyframe intervals).
   struct WheelGateReference {
@@ -59,7 +59,7 @@ struct Estimator::Impl {
   Gicp gicp;
   PreprocessedCloudPtr prev_cloud;       ///< target of the next alignment
   /// Clouds of the latest keyframes (time, cloud), newest last, for the long-baseline
-  /// factor (odometry.long_baseline_keyframes); cleared when the smoother (re)starts.
+  /// factor (long_baseline.keyframes); cleared when the smoother (re)starts.
   std::deque<std::pair<double, PreprocessedCloudPtr>> keyframe_clouds;
   double prev_kf_time = 0.0;
   bool have_keyframe = false;
@@ -89,27 +89,27 @@ struct Estimator::Impl {
   void processReadyScans(bool flush);
   void processScan(const LidarScan& scan, bool after_gap);
   void processScanToScan(const LidarScan& scan, double t_end);
-  /// The mean wheel forward speed over [a, b] times wio.wheel_speed_scale (nullopt: wheel
+  /// The mean wheel forward speed over [a, b] times wheel.speed_scale (nullopt: wheel
   /// factor disabled or no samples in the interval).
   std::optional<double> wheelSpeedOver(double a, double b) const;
-  /// Forward speed of the wheel frame (wio.T_B_wheel) for a state [m/s].
+  /// Forward speed of the wheel frame (wheel.T_B_wheel) for a state [m/s].
   double forwardSpeed(const NavState& x) const;
-  /// The slip gate (odometry.wheel_gate_speed): false when the wheel speed at t changed,
+  /// The slip gate (wheel_factor.gate_speed): false when the wheel speed at t changed,
   /// since the reference, by more than the gate beyond the IMU-integrated change.
   bool wheelGateAccepts(double t, double v_wheel, bool imu_gap) const;
-  /// The long-baseline lidar link for the keyframe at t_end (odometry.long_baseline_keyframes):
+  /// The long-baseline lidar link for the keyframe at t_end (long_baseline.keyframes):
   /// GICP of `cloud` against the keyframe cloud that many keyframes back, from the guess
   /// through the smoothed window and T_Lprev_Lcurr; nullopt when not due, not available or rejected.
   std::optional<LidarLink> longBaselineLink(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr);
   /// A GICP result as a lidar measurement, or the reason it is rejected (inliers, deviation
-  /// from the guess, non-finite Hessian; odometry.* checks); degeneracy-aware if configured
+  /// from the guess, non-finite Hessian; lidar_acceptance.* checks); degeneracy-aware if configured
   /// (*degenerate_removed, if given, set when directions were removed).
   std::optional<LidarMeasurement> lidarMeasurement(const GicpResult& r, const Pose& guess, std::size_t source_size,
                                                    std::string* reject_reason, bool* degenerate_removed) const;
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).
   void startWindow(const NavState& x, const ImuBias& bias);
-  /// True when the robot stood still over [a, b] (odometry.zero_velocity_update).
+  /// True when the robot stood still over [a, b] (zero_velocity.enabled).
   bool standstillWithin(double a, double b) const;
   // estimator_output.cpp
   void emitImuOutput(const ImuSample& s);

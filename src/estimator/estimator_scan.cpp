@@ -76,7 +76,7 @@ bool imuGapWithin(const ImuBuffer& imu, double a, double b, double gap) {
 /// metric in kappa / eigen*, the Schur complement in kappa_schur.
 void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, ObservabilityOutput& obs) {
   const ObservabilityResult o = computeObservability(cloud, oc);
-  oc.metric = (oc.metric == "paper") ? "schur" : "paper";
+  oc.metric = (oc.metric == ObservabilityMetric::kPaper) ? ObservabilityMetric::kSchur : ObservabilityMetric::kPaper;
   const ObservabilityResult o2 = observabilityFromInformation(o.A, o.num_points, oc);  // same A, other metric
   obs.kappa = o.kappa;
   obs.eigenvalues = o.eigenvalues;
@@ -173,19 +173,19 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   std::string reject_reason;
   ObservabilityOutput obs;
   obs.t = t_end;
-  const bool standstill = config.odometry.zero_velocity_update && standstillWithin(prev_kf_time, t_end);
+  const bool standstill = config.zero_velocity.enabled && standstillWithin(prev_kf_time, t_end);
   const bool have_scan = pp.cloud && !pp.cloud->empty();
   const bool have_prev = prev_cloud && !prev_cloud->empty();
   if (standstill) {
     // Zero-velocity update: the scene did not move relative to the robot; no scan matching
     // (an empty scan does not matter then).
-    const OdometryConfig& o = config.odometry;
+    const ZeroVelocityConfig& o = config.zero_velocity;
     LidarMeasurement m;
     m.information.setZero();
     // (Pre-multiplied by the scale the smoother divides every lidar information by.)
     const double k = config.smoother.lidar_covariance_scale;
-    m.information.topLeftCorner<3, 3>() = k * Mat3::Identity() / (o.zupt_sigma_rotation * o.zupt_sigma_rotation);
-    m.information.bottomRightCorner<3, 3>() = k * Mat3::Identity() / (o.zupt_sigma_translation * o.zupt_sigma_translation);
+    m.information.topLeftCorner<3, 3>() = k * Mat3::Identity() / (o.sigma_rotation * o.sigma_rotation);
+    m.information.bottomRightCorner<3, 3>() = k * Mat3::Identity() / (o.sigma_translation * o.sigma_translation);
     lidar = m;
     // No zero-velocity factor on top: the IMU factor over a zero-motion interval already
     // pins the velocity, and a hard v = 0 at the newest keyframe against lidar factors that
@@ -203,16 +203,16 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   if (have_scan && (standstill || have_prev)) fillObservability(*pp.cloud, config.observability, obs);
   double frontend_ms = msSince(t_start);
 
-  // Wheel factor: on every keyframe with wheel data (with odometry.wheel_factor_only_degenerate
+  // Wheel factor: on every keyframe with wheel data (with wheel_factor.only_degenerate
   // only where kappa is above observability.kappa_threshold), unless the slip gate skips it.
-  const OdometryConfig& oc = config.odometry;
+  const WheelFactorConfig& oc = config.wheel_factor;
   if (wheel_ref) wheel_ref->imu_dv += forwardSpeed(predicted) - forwardSpeed(last_kf.state);
-  const std::optional<double> wheel_speed = wheelSpeedOver(t_end - oc.wheel_window, t_end + oc.wheel_window);
+  const std::optional<double> wheel_speed = wheelSpeedOver(t_end - oc.window, t_end + oc.window);
   std::optional<WheelVelocityMeasurement> velocity;
-  if (wheel_speed && (!oc.wheel_factor_only_degenerate || obs.degenerate)) {
+  if (wheel_speed && (!oc.only_degenerate || obs.degenerate)) {
     if (wheelGateAccepts(t_end, *wheel_speed, imu_gap)) {
-      velocity = makeWheelVelocity(*wheel_speed, config.wio.T_B_wheel.toPose().linear(), oc.wheel_speed_sigma,
-                                   oc.wheel_lateral_sigma, oc.wheel_vertical_sigma);
+      velocity = makeWheelVelocity(*wheel_speed, config.wheel.T_B_wheel.toPose().linear(), oc.speed_sigma,
+                                   oc.lateral_sigma, oc.vertical_sigma);
       ++summary.wheel_factors;
     } else {
       ++summary.wheel_factors_gated;
@@ -221,7 +221,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   }
   obs.wheel_aided = velocity.has_value();
 
-  // Long-baseline lidar factor (odometry.long_baseline_keyframes).
+  // Long-baseline lidar factor (long_baseline.keyframes).
   std::vector<LidarLink> links;
   if (!standstill && have_scan) {
     const auto t_link = Clock::now();
@@ -242,13 +242,13 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   ++summary.keyframes;
   if (!lidar) ++summary.scans_without_lidar_factor;
 
-  if (!res.ok || res.latest.state.v_W.norm() > config.odometry.max_speed || !res.latest.state.T_W_B.matrix().allFinite()) {
+  if (!res.ok || res.latest.state.v_W.norm() > config.smoother.max_speed || !res.latest.state.T_W_B.matrix().allFinite()) {
     // Divergence or a rejected keyframe: restart the window from the IMU prediction.
     spdlog::error("smoother failed at t={:.3f} ({}): re-initializing from the IMU prediction", t_end,
                   res.ok ? "speed or state out of bounds" : res.message);
     NavState x = predicted;
     x.t = t_end;
-    if (x.v_W.norm() > config.odometry.max_speed) x.v_W.setZero();
+    if (x.v_W.norm() > config.smoother.max_speed) x.v_W.setZero();
     startWindow(x, last_kf.bias);
     if (config.extrinsics.estimate_online) {
       spdlog::warn("the online extrinsic restarts from its prior (extrinsics.T_B_L)");
@@ -266,7 +266,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   if (have_scan || !standstill) prev_cloud = pp.cloud;  // standing still, an empty scan keeps the last target
   if (have_scan) {
     keyframe_clouds.emplace_back(t_end, pp.cloud);
-    const std::size_t keep = static_cast<std::size_t>(std::max(1, config.odometry.long_baseline_keyframes));
+    const std::size_t keep = static_cast<std::size_t>(std::max(1, config.long_baseline.keyframes));
     while (keyframe_clouds.size() > keep) keyframe_clouds.pop_front();
   }
   prev_kf_time = t_end;
@@ -286,7 +286,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, bool after_gap) {
   HealthState state = HealthState::kOk;
   std::string reason;
   if (!lidar) {
-    state = consecutive_lidar_failures >= static_cast<std::size_t>(config.odometry.max_consecutive_lidar_failures)
+    state = consecutive_lidar_failures >= static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures)
                 ? HealthState::kError
                 : HealthState::kWarn;
     reason = "lidar measurement rejected: " + reject_reason;
@@ -355,7 +355,7 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
     const GicpResult r = gicp.align(*prev_cloud, *pp.cloud, guess);
     const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(pp.cloud->size());
     Pose rel = guess;
-    if (static_cast<int>(r.num_inliers) >= config.odometry.min_inliers && ratio >= config.odometry.min_inlier_ratio) {
+    if (static_cast<int>(r.num_inliers) >= config.lidar_acceptance.min_inliers && ratio >= config.lidar_acceptance.min_inlier_ratio) {
       rel = r.T_target_source;
       used = true;
     }
@@ -405,12 +405,12 @@ std::optional<LidarMeasurement> Estimator::Impl::lidarMeasurement(const GicpResu
                                                                   bool* degenerate_removed) const {
   const Vec6 dev = boxMinus(guess, r.T_target_source);
   const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, source_size));
-  if (static_cast<int>(r.num_inliers) < config.odometry.min_inliers || ratio < config.odometry.min_inlier_ratio) {
+  if (static_cast<int>(r.num_inliers) < config.lidar_acceptance.min_inliers || ratio < config.lidar_acceptance.min_inlier_ratio) {
     *reject_reason = "too few GICP inliers (" + std::to_string(r.num_inliers) + ")";
     return std::nullopt;
   }
-  if (dev.tail<3>().norm() > config.odometry.max_guess_deviation_translation ||
-      dev.head<3>().norm() > config.odometry.max_guess_deviation_rotation) {
+  if (dev.tail<3>().norm() > config.lidar_acceptance.max_guess_deviation_translation ||
+      dev.head<3>().norm() > config.lidar_acceptance.max_guess_deviation_rotation) {
     *reject_reason = "GICP result far from the IMU guess";
     return std::nullopt;
   }
@@ -421,9 +421,9 @@ std::optional<LidarMeasurement> Estimator::Impl::lidarMeasurement(const GicpResu
   LidarMeasurement m;
   m.T_Lprev_Lcurr = r.T_target_source;
   m.information = 0.5 * (r.H + r.H.transpose());  // the smoother applies smoother.lidar_covariance_scale
-  if (config.odometry.degeneracy_aware) {
+  if (config.degeneracy.enabled) {
     const DegeneracyResult dr =
-        removeDegenerateInformation(m.information, config.odometry.degeneracy_ratio, config.odometry.degenerate_weight);
+        removeDegenerateInformation(m.information, config.degeneracy.ratio, config.degeneracy.weight);
     if (!dr.degenerate_directions.empty()) {
       m.information = dr.information;
       if (degenerate_removed) *degenerate_removed = true;
@@ -433,10 +433,10 @@ std::optional<LidarMeasurement> Estimator::Impl::lidarMeasurement(const GicpResu
 }
 
 std::optional<LidarLink> Estimator::Impl::longBaselineLink(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr) {
-  const OdometryConfig& o = config.odometry;
-  const std::size_t n = static_cast<std::size_t>(o.long_baseline_keyframes);
+  const LongBaselineConfig& o = config.long_baseline;
+  const std::size_t n = static_cast<std::size_t>(o.keyframes);
   if (n < 2 || keyframe_clouds.size() < n || cloud.empty()) return std::nullopt;
-  if ((summary.keyframes + 1) % static_cast<std::size_t>(o.long_baseline_every) != 0) return std::nullopt;
+  if ((summary.keyframes + 1) % static_cast<std::size_t>(o.every) != 0) return std::nullopt;
   const auto& [t_from, target] = keyframe_clouds[keyframe_clouds.size() - n];
   // The older keyframe's smoothed pose (it must still be in the window).
   std::optional<Pose> T_W_Bfrom;
@@ -457,7 +457,7 @@ std::optional<LidarLink> Estimator::Impl::longBaselineLink(const PreprocessedClo
 }
 
 std::optional<double> Estimator::Impl::wheelSpeedOver(double a, double b) const {
-  if (!config.odometry.wheel_factor) return std::nullopt;
+  if (!config.wheel_factor.enabled) return std::nullopt;
   double sum = 0.0;
   std::size_t n = 0;
   for (const WheelSample& w : wheel) {
@@ -467,15 +467,15 @@ std::optional<double> Estimator::Impl::wheelSpeedOver(double a, double b) const 
     }
   }
   if (n == 0) return std::nullopt;
-  return config.wio.wheel_speed_scale * sum / static_cast<double>(n);
+  return config.wheel.speed_scale * sum / static_cast<double>(n);
 }
 
 bool Estimator::Impl::wheelGateAccepts(double t, double v_wheel, bool imu_gap) const {
-  const OdometryConfig& o = config.odometry;
+  const WheelFactorConfig& o = config.wheel_factor;
   // No test without a recent reference or across an IMU gap (no prediction to test against).
-  if (o.wheel_gate_speed <= 0.0 || imu_gap || !wheel_ref || t - wheel_ref->t > o.wheel_gate_max_duration) return true;
+  if (o.gate_speed <= 0.0 || imu_gap || !wheel_ref || t - wheel_ref->t > o.gate_max_duration) return true;
   const double innovation = (v_wheel - wheel_ref->v_wheel) - wheel_ref->imu_dv;
-  if (std::abs(innovation) <= o.wheel_gate_speed) return true;
+  if (std::abs(innovation) <= o.gate_speed) return true;
   spdlog::debug("wheel factor at t={:.3f} skipped: the wheel speed changed {:.3f} m/s more than the IMU's since t={:.3f}",
                 t, innovation, wheel_ref->t);
   return false;
@@ -483,12 +483,12 @@ bool Estimator::Impl::wheelGateAccepts(double t, double v_wheel, bool imu_gap) c
 
 double Estimator::Impl::forwardSpeed(const NavState& x) const {
   const Vec3 v_B = x.T_W_B.linear().transpose() * x.v_W;
-  return (config.wio.T_B_wheel.toPose().linear().transpose() * v_B).x();
+  return (config.wheel.T_B_wheel.toPose().linear().transpose() * v_B).x();
 }
 
 bool Estimator::Impl::standstillWithin(double a, double b) const {
-  const OdometryConfig& o = config.odometry;
-  if (last_kf.state.v_W.norm() > o.zupt_max_speed) return false;
+  const ZeroVelocityConfig& o = config.zero_velocity;
+  if (last_kf.state.v_W.norm() > o.max_speed) return false;
   // IMU: every sample of the interval close to the interval's mean.
   Vec3 w_mean = Vec3::Zero(), a_mean = Vec3::Zero();
   std::size_t n = 0;
@@ -503,17 +503,17 @@ bool Estimator::Impl::standstillWithin(double a, double b) const {
   a_mean /= static_cast<double>(n);
   for (const ImuSample& s : imu.samples()) {
     if (s.t < a || s.t > b) continue;
-    if ((s.omega_B - w_mean).norm() > o.zupt_max_gyro_deviation) return false;
-    if ((s.acc_B - a_mean).norm() > o.zupt_max_accel_deviation) return false;
+    if ((s.omega_B - w_mean).norm() > o.max_gyro_deviation) return false;
+    if ((s.acc_B - a_mean).norm() > o.max_accel_deviation) return false;
   }
   // Wheels, when they cover the interval: all at rest.
   std::size_t nw = 0;
   for (const WheelSample& w : wheel) {
     if (w.t < a - 0.05 || w.t > b + 0.05) continue;
-    if (std::abs(w.v_forward) > o.zupt_max_wheel_speed || std::abs(w.yaw_rate) > o.zupt_max_wheel_yaw_rate) return false;
+    if (std::abs(w.v_forward) > o.max_wheel_speed || std::abs(w.yaw_rate) > o.max_wheel_yaw_rate) return false;
     ++nw;
   }
-  if (nw == 0 && o.zupt_require_wheels) return false;
+  if (nw == 0 && o.require_wheels) return false;
   return true;
 }
 

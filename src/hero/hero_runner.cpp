@@ -41,7 +41,7 @@ HeroRunner::HeroRunner(const LionConfig& config, HeroCallbacks callbacks)
     };
     lion_estimator_ = std::make_unique<Estimator>(config_, EstimatorMethod::kLion, ecb);
   }
-  if (wio_ >= 0) wio_odometry_ = std::make_unique<WheelInertialOdometry>(config_.wio, config_.imu);
+  if (wio_ >= 0) wio_odometry_ = std::make_unique<WheelInertialOdometry>(config_.wio, config_.imu, config_.wheel);
 }
 
 HeroRunner::~HeroRunner() = default;

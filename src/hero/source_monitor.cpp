@@ -15,19 +15,20 @@ const char* toString(SourceInput input) {
   return "?";
 }
 
-SourceTests sourceTestsFromConfig(const std::string& name, const HeroConfig& config) {
+SourceTests sourceTestsFromConfig(HeroSource source, const HeroConfig& config) {
   SourceTests t;
   t.output_timeout = config.output_timeout;
   t.input_timeout[static_cast<int>(SourceInput::kImu)] = config.imu_timeout;
-  if (name == "lion") {
-    t.input_timeout[static_cast<int>(SourceInput::kLidar)] = config.lidar_timeout;
-    t.uses_kappa = true;
-    t.kappa_high = config.kappa_high;
-    t.kappa_low = config.kappa_low;
-  } else if (name == "wio") {
-    t.input_timeout[static_cast<int>(SourceInput::kWheel)] = config.wheel_timeout;
-  } else {
-    throw std::invalid_argument("unknown odometry source '" + name + "' (known: lion, wio)");
+  switch (source) {
+    case HeroSource::kLion:
+      t.input_timeout[static_cast<int>(SourceInput::kLidar)] = config.lidar_timeout;
+      t.uses_kappa = true;
+      t.kappa_high = config.kappa_high;
+      t.kappa_low = config.kappa_low;
+      break;
+    case HeroSource::kWio:
+      t.input_timeout[static_cast<int>(SourceInput::kWheel)] = config.wheel_timeout;
+      break;
   }
   return t;
 }

@@ -15,7 +15,7 @@ constexpr double kHistorySeconds = 2.0;
 
 std::vector<std::pair<std::string, SourceTests>> testsFromConfig(const HeroConfig& config) {
   std::vector<std::pair<std::string, SourceTests>> out;
-  for (const auto& name : config.sources) out.emplace_back(name, sourceTestsFromConfig(name, config));
+  for (const HeroSource s : config.sources) out.emplace_back(cfg::enumName(s), sourceTestsFromConfig(s, config));
   return out;
 }
 
@@ -117,7 +117,7 @@ void Supervisor::decide(double t) {
 }
 
 Pose Supervisor::offsetFor(const Pose& T_out, const Pose& T_src) const {
-  if (config_.continuity == "full") return T_out * T_src.inverse();
+  if (config_.continuity == HeroContinuity::kFull) return T_out * T_src.inverse();
   const double dyaw = yawOf(T_out.linear()) - yawOf(T_src.linear());
   Pose C = Pose::Identity();
   C.linear() = Eigen::AngleAxisd(dyaw, Vec3::UnitZ()).toRotationMatrix();

@@ -41,7 +41,7 @@ BagReaderOptions bagReaderOptionsFromConfig(const LionConfig& config) {
   o.imu_topic = config.imu.topic;
   o.lidar_topic = config.lidar.topic;
   o.wheel_topic = config.wheel.topic;
-  o.cloud.time_field = config.lidar.time_field;
+  o.cloud.time_field = cfg::enumName(config.lidar.time_field);
   o.cloud.min_range = config.lidar.min_range;
   o.cloud.max_range = config.lidar.max_range;
   o.cloud.derive_time_from_azimuth = config.lidar.derive_time_from_azimuth;

@@ -25,8 +25,8 @@ struct Partial {
 };
 
 /// Robust cost rho(e) and weight rho'(e) of a squared Mahalanobis residual e.
-inline void robust(int kernel, double width, double e, double* cost, double* weight) {
-  if (kernel == 1) {  // Huber on sqrt(e)
+inline void robust(RobustKernel kernel, double width, double e, double* cost, double* weight) {
+  if (kernel == RobustKernel::kHuber) {  // on sqrt(e)
     const double s = std::sqrt(e);
     if (s <= width) {
       *cost = e;
@@ -35,7 +35,7 @@ inline void robust(int kernel, double width, double e, double* cost, double* wei
       *cost = 2.0 * width * s - width * width;
       *weight = width / s;
     }
-  } else if (kernel == 2) {  // Cauchy
+  } else if (kernel == RobustKernel::kCauchy) {
     const double c2 = width * width;
     *cost = c2 * std::log1p(e / c2);
     *weight = 1.0 / (1.0 + e / c2);
@@ -70,7 +70,6 @@ struct Gicp::Arena {
 
 Gicp::Gicp(const GicpConfig& config) : config_(config) {
   validateConfig(config_);
-  kernel_ = config_.robust_kernel == "huber" ? 1 : config_.robust_kernel == "cauchy" ? 2 : 0;
   if (config_.num_threads > 1) arena_ = std::make_unique<Arena>(config_.num_threads);
 }
 
@@ -89,7 +88,7 @@ GicpLinearization Gicp::linearize(const PreprocessedCloud& target, const Preproc
   const auto& tp = target.points();
   const auto& tc = target.covariances();
   const KdTree& tree = target.tree();
-  const int kernel = kernel_;
+  const RobustKernel kernel = config_.robust_kernel;
   const double width = config_.robust_kernel_width;
 
   auto run_chunk = [&](std::size_t c) {

@@ -12,7 +12,7 @@ ObservabilityResult computeObservability(const std::vector<Vec3>& points, const 
                                          const ObservabilityConfig& config) {
   if (points.size() != normals.size()) throw std::invalid_argument("observability: points and normals differ in size");
   ObservabilityResult out;
-  out.schur = config.metric == "schur";
+  out.schur = config.metric == ObservabilityMetric::kSchur;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& n = normals[i];
     if (!(n.squaredNorm() > 0.0) || !n.allFinite() || !points[i].allFinite()) continue;
@@ -30,7 +30,7 @@ ObservabilityResult observabilityFromInformation(const Mat6& A, std::size_t num_
   ObservabilityResult out;
   out.A = A;
   out.num_points = num_points;
-  out.schur = config.metric == "schur";
+  out.schur = config.metric == ObservabilityMetric::kSchur;
   const Mat3 A_rr = out.A.topLeftCorner<3, 3>();
   const Mat3 A_rt = out.A.topRightCorner<3, 3>();
   const Mat3 A_tt = out.A.bottomRightCorner<3, 3>();

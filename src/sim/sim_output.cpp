@@ -27,7 +27,7 @@ LionConfig calibrationConfig(const Simulator& sim) {
   c.lidar.max_range = sim.lidarSpec().max_range;
   if (sc.lidar.max_range > 0.0) c.lidar.max_range = sc.lidar.max_range;
   c.lidar.rate = sc.lidar.rate;
-  c.lidar.time_field = "time";
+  c.lidar.time_field = LidarTimeField::kTime;
   c.wheel.speed_noise = pos(sc.wheel.noiseless ? 0.0 : sc.wheel.speed_noise);
   c.wheel.yaw_rate_noise = pos(sc.wheel.noiseless ? 0.0 : sc.wheel.yaw_rate_noise);
   c.extrinsics.T_B_L = PoseConfig::fromPose(sim.T_B_L());

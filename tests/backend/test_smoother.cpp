@@ -210,7 +210,7 @@ TEST(Smoother, ExtrinsicCovarianceCoversTheCalibrationError) {
   EXPECT_GT(std::sqrt(first(5, 5)), 3.0 * sigma.z());  // it shrank as the motion went on
 }
 
-// Long-baseline lidar links (OdometryConfig::long_baseline_keyframes): a factor from the
+// Long-baseline lidar links (LongBaselineConfig::keyframes): a factor from the
 // keyframe 10 back adds information, so every marginal sigma of the extrinsic shrinks.
 TEST(Smoother, LongBaselineLinksAddInformation) {
   struct Out {
@@ -393,7 +393,7 @@ namespace lion {
 namespace {
 
 /// Max position error over the run with one gross lidar outlier (0.5 m) at t = 2 s.
-double errorWithOutlier(const std::string& kernel) {
+double errorWithOutlier(RobustKernel kernel) {
   test::Scenario sc;
   sc.duration = 4.0;
   SmootherConfig cfg;
@@ -413,9 +413,9 @@ double errorWithOutlier(const std::string& kernel) {
 }
 
 TEST(Smoother, RobustKernelLimitsALidarOutlier) {
-  const double plain = errorWithOutlier("none");
-  const double huber = errorWithOutlier("huber");
-  const double cauchy = errorWithOutlier("cauchy");
+  const double plain = errorWithOutlier(RobustKernel::kNone);
+  const double huber = errorWithOutlier(RobustKernel::kHuber);
+  const double cauchy = errorWithOutlier(RobustKernel::kCauchy);
   std::printf("0.5 m lidar outlier: max position error none %.4f m, huber %.4f m, cauchy %.4f m\n", plain, huber,
               cauchy);
   EXPECT_LT(huber, 0.5 * plain);

@@ -15,12 +15,19 @@ using testing::PlanarMotion;
 using testing::RunOptions;
 using testing::RunResult;
 
+/// The wheel section with the wheel frame at T_B_wheel.
+WheelConfig wheelAt(const Pose& T_B_wheel) {
+  WheelConfig w;
+  w.T_B_wheel = PoseConfig::fromPose(T_B_wheel);
+  return w;
+}
+
 /// A Husky-like mounting: IMU rotated (y up, z backwards) and 0.3 m off the base origin.
 Pose rotatedMount() { return makePose(expSO3(Vec3(0, 0, -M_PI / 2)) * expSO3(Vec3(M_PI / 2, 0, 0)), Vec3(0.1, -0.3, 0.5)); }
 
 TEST(Wio, StraightLineNoiselessHasNegligibleDrift) {
   PlanarMotion m;
-  WheelInertialOdometry wio(WioConfig{}, ImuConfig{});
+  WheelInertialOdometry wio(WioConfig{}, ImuConfig{}, WheelConfig{});
   const RunResult r = testing::runWio(wio, m, RunOptions{});
   std::printf("straight line: path %.1f m, max position error %.3g m, max attitude error %.3g rad\n", r.path_length,
               r.max_position_error, r.max_rotation_error);
@@ -37,7 +44,7 @@ TEST(Wio, CircleWithRotatedOffsetImuNoiseless) {
   PlanarMotion m;
   m.radius = 15.0;
   m.T_O_B = rotatedMount();
-  WheelInertialOdometry wio(WioConfig{}, ImuConfig{}, m.T_O_B.inverse());
+  WheelInertialOdometry wio(WioConfig{}, ImuConfig{}, wheelAt(m.T_O_B.inverse()));
   const RunResult r = testing::runWio(wio, m, RunOptions{});
   std::printf("circle: path %.1f m, max position error %.3g m, max attitude error %.3g rad\n", r.path_length,
               r.max_position_error, r.max_rotation_error);
@@ -51,7 +58,7 @@ TEST(Wio, CircleWithRotatedOffsetImuNoiseless) {
   WioConfig coupled;
   coupled.velocity_updates_heading = true;
   coupled.wheel_yaw_rate_moving = true;  // exact wheel yaw rate here
-  WheelInertialOdometry wio2(coupled, ImuConfig{}, m.T_O_B.inverse());
+  WheelInertialOdometry wio2(coupled, ImuConfig{}, wheelAt(m.T_O_B.inverse()));
   const RunResult r2 = testing::runWio(wio2, m, RunOptions{});
   EXPECT_LT(r2.max_position_error, 0.02);
   EXPECT_LT(r2.max_rotation_error, 5e-4);
@@ -60,7 +67,7 @@ TEST(Wio, CircleWithRotatedOffsetImuNoiseless) {
 TEST(Wio, MovingStartIsBestEffort) {
   PlanarMotion m;
   m.speed.t_start = -10.0;  // already at speed when the data starts
-  WheelInertialOdometry wio(WioConfig{}, ImuConfig{});
+  WheelInertialOdometry wio(WioConfig{}, ImuConfig{}, WheelConfig{});
   const RunResult r = testing::runWio(wio, m, RunOptions{});
   std::printf("moving start: max position error %.3g m, max attitude error %.3g rad\n", r.max_position_error,
               r.max_rotation_error);
@@ -95,7 +102,7 @@ TEST(Wio, NoisyRunsStayConsistent) {
   double worst = 0.0;
   for (int k = 0; k < runs; ++k) {
     o.seed = 100 + static_cast<unsigned>(k);
-    WheelInertialOdometry wio(cfg, imu, m.T_O_B.inverse());
+    WheelInertialOdometry wio(cfg, imu, wheelAt(m.T_O_B.inverse()));
     const RunResult r = testing::runWio(wio, m, o);
     worst = std::max(worst, r.final_position_error / r.path_length);
     const OdometryOutput& last = r.outputs.back();
@@ -120,7 +127,7 @@ TEST(Wio, WheelGapIsFlaggedAndRecovers) {
   o.duration = 30.0;
   o.wheel_gap_start = 10.0;
   o.wheel_gap_end = 15.0;
-  WheelInertialOdometry wio(WioConfig{}, ImuConfig{});
+  WheelInertialOdometry wio(WioConfig{}, ImuConfig{}, WheelConfig{});
   const RunResult r = testing::runWio(wio, m, o);
   std::printf("wheel gap: max position error %.3g m\n", r.max_position_error);
   bool warned_in_gap = false, ok_after = false;
@@ -137,7 +144,7 @@ TEST(Wio, WheelGapIsFlaggedAndRecovers) {
 TEST(Wio, BadAndReorderedInputIsDroppedAndLogged) {
   PlanarMotion m;
   m.radius = 15.0;
-  WheelInertialOdometry clean(WioConfig{}, ImuConfig{}), wio(WioConfig{}, ImuConfig{});
+  WheelInertialOdometry clean(WioConfig{}, ImuConfig{}, WheelConfig{}), wio(WioConfig{}, ImuConfig{}, WheelConfig{});
   const double dt = 0.01;
   std::size_t outputs = 0;
   for (int i = 0; i <= 2000; ++i) {
@@ -183,14 +190,20 @@ TEST(Wio, BadAndReorderedInputIsDroppedAndLogged) {
 
 TEST(Wio, ConfigRoundTripAndValidation) {
   WioConfig cfg;
-  cfg::readSection(YAML::Load("nhc_sigma_lateral: 0.1\nT_B_wheel: {translation: [0.1, 0, 0]}"), cfg);
+  cfg::readSection(YAML::Load("nhc_sigma_lateral: 0.1"), cfg);
   EXPECT_DOUBLE_EQ(cfg.nhc_sigma_lateral, 0.1);
-  EXPECT_DOUBLE_EQ(cfg.T_B_wheel.toPose().translation().x(), 0.1);
+  WheelConfig wheel;
+  cfg::readSection(YAML::Load("T_B_wheel: {translation: [0.1, 0, 0]}\nspeed_scale: 1.02"), wheel);
+  EXPECT_DOUBLE_EQ(wheel.T_B_wheel.toPose().translation().x(), 0.1);
+  EXPECT_DOUBLE_EQ(wheel.speed_scale, 1.02);
   WioConfig bad;
   EXPECT_THROW(cfg::readSection(YAML::Load("max_imu_step: 1.0"), bad), ConfigError);
   EXPECT_THROW(cfg::readSection(YAML::Load("nhc_sigma_vertical: -1"), bad), ConfigError);
   bad.max_imu_step = 5.0;
-  EXPECT_THROW(WheelInertialOdometry(bad, ImuConfig{}), ConfigError);
+  EXPECT_THROW(WheelInertialOdometry(bad, ImuConfig{}, WheelConfig{}), ConfigError);
+  WheelConfig bad_wheel;
+  bad_wheel.speed_scale = 3.0;
+  EXPECT_THROW(WheelInertialOdometry(WioConfig{}, ImuConfig{}, bad_wheel), ConfigError);
 }
 
 }  // namespace

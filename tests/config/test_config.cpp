@@ -1,6 +1,10 @@
 // Config: defaults, YAML overrides, unknown keys and out-of-range values named in errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
 #include "lion/config/lion_config.h"
 
 namespace lion {
@@ -20,7 +24,9 @@ TEST(Config, DefaultsAreValid) {
   EXPECT_NO_THROW(validateConfig(c));
   EXPECT_EQ(c.imu.topic, "/imu/data");
   EXPECT_DOUBLE_EQ(c.imu.gravity, 9.81);
-  EXPECT_FALSE(c.extrinsics.estimate_online);  // measured better fixed (sensor_config.h)
+  EXPECT_FALSE(c.extrinsics.estimate_online);
+  EXPECT_EQ(c.gicp.robust_kernel, RobustKernel::kHuber);
+  EXPECT_EQ(c.lidar.time_field, LidarTimeField::kAuto);
 }
 
 TEST(Config, ReadsTheDocumentedKeys) {
@@ -71,12 +77,142 @@ TEST(Config, DumpRoundTrips) {
   LionConfig c;
   c.imu.accel_noise_density = 0.0123;
   c.extrinsics.T_B_L.translation = {0.0, 0.1, 0.0};
-  c.observability.metric = "schur";
-  const LionConfig back = loadConfigString(dumpConfig(c));
+  c.observability.metric = ObservabilityMetric::kSchur;
+  c.hero.sources = {HeroSource::kWio};
+  c.wheel.T_B_wheel.translation = {0.2, 0.0, -0.1};
+  const std::string dump = dumpConfig(c);
+  const LionConfig back = loadConfigString(dump);
   EXPECT_DOUBLE_EQ(back.imu.accel_noise_density, 0.0123);
   EXPECT_DOUBLE_EQ(back.extrinsics.T_B_L.translation[1], 0.1);
-  EXPECT_EQ(back.observability.metric, "schur");
-  EXPECT_EQ(dumpConfig(back), dumpConfig(c));
+  EXPECT_EQ(back.observability.metric, ObservabilityMetric::kSchur);
+  ASSERT_EQ(back.hero.sources.size(), 1u);
+  EXPECT_EQ(back.hero.sources[0], HeroSource::kWio);
+  EXPECT_DOUBLE_EQ(back.wheel.T_B_wheel.translation[0], 0.2);
+  EXPECT_EQ(dumpConfig(back), dump);
+  // Enums by name, descriptions with their units as comments.
+  EXPECT_NE(dump.find("metric: schur"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("robust_kernel: huber"), std::string::npos);
+  EXPECT_NE(dump.find("rate: 10  # nominal sweep rate [Hz]"), std::string::npos) << dump;
+}
+
+TEST(Config, EnumsAreReadByName) {
+  const LionConfig c = loadConfigString(
+      "gicp: {robust_kernel: cauchy}\nsmoother: {lidar_robust_kernel: huber}\nlidar: {time_field: offset_time}\n"
+      "hero: {continuity: full, sources: [wio, lion]}");
+  EXPECT_EQ(c.gicp.robust_kernel, RobustKernel::kCauchy);
+  EXPECT_EQ(c.smoother.lidar_robust_kernel, RobustKernel::kHuber);
+  EXPECT_EQ(c.lidar.time_field, LidarTimeField::kOffsetTime);
+  EXPECT_EQ(c.hero.continuity, HeroContinuity::kFull);
+  EXPECT_EQ(c.hero.sources, (std::vector<HeroSource>{HeroSource::kWio, HeroSource::kLion}));
+}
+
+TEST(Config, InvalidEnumNameNamesKeyAndAllowedValues) {
+  EXPECT_EQ(errorOf("gicp: {robust_kernel: tukey}"),
+            "config key 'gicp.robust_kernel': 'tukey' is not one of {none, huber, cauchy}");
+  EXPECT_EQ(errorOf("observability: {metric: magic}"),
+            "config key 'observability.metric': 'magic' is not one of {paper, schur}");
+  EXPECT_EQ(errorOf("hero: {sources: [lion, gps]}"), "config key 'hero.sources': 'gps' is not one of {lion, wio}");
+  EXPECT_NE(errorOf("lidar: {time_field: [time]}").find("lidar.time_field"), std::string::npos);
+  LionConfig c;
+  c.gicp.robust_kernel = static_cast<RobustKernel>(7);
+  EXPECT_THROW(validateConfig(c), ConfigError);
+}
+
+TEST(Config, MovedKeyNamesItsNewPlace) {
+  EXPECT_EQ(errorOf("odometry: {wheel_factor: false}"),
+            "config key 'odometry.wheel_factor' has moved to 'wheel_factor.enabled'");
+  EXPECT_EQ(errorOf("odometry: {zupt_max_speed: 0.2}"),
+            "config key 'odometry.zupt_max_speed' has moved to 'zero_velocity.max_speed'");
+  EXPECT_EQ(errorOf("wio: {T_B_wheel: {translation: [0, 0, 0]}}"), "config key 'wio.T_B_wheel' has moved to 'wheel.T_B_wheel'");
+  EXPECT_EQ(errorOf("wio: {init_duration: 1.0, wheel_speed_scale: 1.1}"),
+            "config key 'wio.wheel_speed_scale' has moved to 'wheel.speed_scale'");
+  // A key of a removed section that is not in the table, and the empty removed section.
+  EXPECT_EQ(errorOf("odometry: {no_such_key: 1}"), "config key 'odometry': unknown key (its keys have moved to: "
+                                                   "lidar_acceptance, smoother, long_baseline, degeneracy, wheel_factor, "
+                                                   "zero_velocity)");
+  EXPECT_NE(errorOf("odometry: {}").find("its keys have moved to"), std::string::npos);
+}
+
+/// Collects the dotted path of every field and section, and the ones without a description.
+class KeyCollector {
+ public:
+  template <class T>
+  void operator()(const char* key, T& value, const cfg::Constraint& = {}, const char* doc = "") {
+    const std::string path = prefix_.empty() ? key : prefix_ + "." + key;
+    if (!doc || !*doc) undocumented.push_back(path);
+    keys.push_back(path);
+    if constexpr (cfg::kIsSection<T>) {
+      KeyCollector sub;
+      sub.prefix_ = path;
+      value.visit(sub);
+      keys.insert(keys.end(), sub.keys.begin(), sub.keys.end());
+      undocumented.insert(undocumented.end(), sub.undocumented.begin(), sub.undocumented.end());
+    }
+  }
+  std::vector<std::string> keys, undocumented;
+
+ private:
+  std::string prefix_;
+};
+
+TEST(Config, EveryKeyHasADescription) {
+  LionConfig c;
+  KeyCollector k;
+  c.visit(k);
+  EXPECT_GT(k.keys.size(), 100u);
+  EXPECT_TRUE(k.undocumented.empty()) << k.undocumented.front();
+}
+
+TEST(Config, MovedKeysPointToKeysThatExist) {
+  LionConfig c;
+  KeyCollector k;
+  c.visit(k);
+  const auto has = [&](const std::string& key) { return std::find(k.keys.begin(), k.keys.end(), key) != k.keys.end(); };
+  for (const cfg::MovedKey& m : movedConfigKeys()) {
+    EXPECT_TRUE(has(m.to)) << m.from << " -> " << m.to;
+    EXPECT_FALSE(has(m.from)) << m.from;
+    // Reading the old key fails and names the new one.
+    const std::string from = m.from;
+    const std::string yaml = from.substr(0, from.find('.')) + ": {" + from.substr(from.find('.') + 1) + ": 1}";
+    EXPECT_EQ(errorOf(yaml), "config key '" + from + "' has moved to '" + m.to + "'") << yaml;
+  }
+}
+
+TEST(Config, RobotConfigsLoad) {
+  const std::string dir = std::string(LION_SOURCE_DIR) + "/config/robots";
+  std::size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadConfigFile(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 0u);
+  const LionConfig husky = loadConfigFile(dir + "/husky-wio.yaml");
+  EXPECT_DOUBLE_EQ(husky.wheel.T_B_wheel.translation[1], -0.52);
+}
+
+TEST(Config, FileErrorsNameTheFile) {
+  const std::string path = (std::filesystem::temp_directory_path() / "lion_test_moved.yaml").string();
+  std::ofstream(path) << "odometry:\n  wheel_factor: false\n";
+  try {
+    loadConfigFile(path);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "config key 'odometry.wheel_factor' has moved to 'wheel_factor.enabled' (in " + path + ")");
+    EXPECT_EQ(e.key(), "odometry.wheel_factor");
+  }
+  std::ofstream(path) << "imu: {gravity: 1}\n";
+  LionConfig c;
+  try {
+    overlayConfigFile(c, path);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("config key 'imu.gravity': value 1 is out of range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(in " + path + ")"), std::string::npos);
+  }
+  EXPECT_DOUBLE_EQ(c.imu.gravity, 9.81);  // unchanged on error
+  std::filesystem::remove(path);
 }
 
 }  // namespace

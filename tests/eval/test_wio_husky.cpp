@@ -45,7 +45,8 @@ struct BagRun {
 BagRun runBag() {
   WioConfig cfg;
   const ImuConfig imu = huskyImu();
-  const Pose T_B_O = T_base_imu().inverse();
+  WheelConfig wheel;
+  wheel.T_B_wheel = PoseConfig::fromPose(T_base_imu().inverse());
   BagReaderOptions o;
   o.imu_topic = "/imu/data";
   o.wheel_topic = "/husky_velocity_controller/odom";
@@ -55,7 +56,7 @@ BagRun runBag() {
   cfg.max_imu_gap = 0.2;      // 30 Hz IMU
   cfg.max_imu_step = 0.034;
   cfg.wheel_timeout = 0.5;
-  WheelInertialOdometry wio(cfg, imu, T_B_O);
+  WheelInertialOdometry wio(cfg, imu, wheel);
   BagRun run;
   SensorMessage m;
   double yaw = 0.0, t_last = -1.0;

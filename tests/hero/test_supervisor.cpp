@@ -130,7 +130,7 @@ TEST(Supervisor, MinHoldDelaysTheSwitchBack) {
 }
 
 TEST(Supervisor, ContinuityAtSwitchesBothModes) {
-  for (const char* mode : {"yaw_only", "full"}) {
+  for (const HeroContinuity mode : {HeroContinuity::kYawOnly, HeroContinuity::kFull}) {
     HeroConfig c = Harness::defaults();
     c.continuity = mode;
     Harness h(c);
@@ -139,11 +139,11 @@ TEST(Supervisor, ContinuityAtSwitchesBothModes) {
     h.run(1.0, 4.0);
     h.sup.monitor(0).kappa(4.0, 3.0);
     h.run(4.0, 8.0);
-    ASSERT_EQ(h.sup.switches().size(), 3u) << mode;
-    EXPECT_LT(h.maxStepError(), 1e-3) << mode;
+    ASSERT_EQ(h.sup.switches().size(), 3u) << cfg::enumName(mode);
+    EXPECT_LT(h.maxStepError(), 1e-3) << cfg::enumName(mode);
     // Both sources see the same motion, so the output stays on the true trajectory.
     const auto& last = h.out.back().odometry;
-    EXPECT_LT((last.T_W_B.translation() - truePose(last.t).translation()).norm(), 1e-6) << mode;
+    EXPECT_LT((last.T_W_B.translation() - truePose(last.t).translation()).norm(), 1e-6) << cfg::enumName(mode);
   }
 }
 
@@ -221,19 +221,18 @@ TEST(HeroConfig, Validation) {
   EXPECT_THROW(loadConfigString("hero: {continuity: sideways}"), ConfigError);
   const LionConfig c = loadConfigString("hero: {sources: [wio], recover_hold: 4}");
   ASSERT_EQ(c.hero.sources.size(), 1u);
-  EXPECT_EQ(c.hero.sources[0], "wio");
+  EXPECT_EQ(c.hero.sources[0], HeroSource::kWio);
   EXPECT_DOUBLE_EQ(c.hero.recover_hold, 4.0);
 }
 
 TEST(SourceMonitor, TestsFromConfig) {
   HeroConfig c;
-  const SourceTests lion = sourceTestsFromConfig("lion", c);
+  const SourceTests lion = sourceTestsFromConfig(HeroSource::kLion, c);
   EXPECT_TRUE(lion.uses_kappa);
   EXPECT_GT(lion.input_timeout[static_cast<int>(SourceInput::kLidar)], 0.0);
-  const SourceTests wio = sourceTestsFromConfig("wio", c);
+  const SourceTests wio = sourceTestsFromConfig(HeroSource::kWio, c);
   EXPECT_FALSE(wio.uses_kappa);
   EXPECT_GT(wio.input_timeout[static_cast<int>(SourceInput::kWheel)], 0.0);
-  EXPECT_THROW(sourceTestsFromConfig("gps", c), std::invalid_argument);
 
   SourceMonitor m("lion", lion);
   EXPECT_FALSE(m.evaluate(0.0).ok);
@@ -250,7 +249,7 @@ TEST(SourceMonitor, TestsFromConfig) {
 }
 
 TEST(SourceMonitor, WheelAidedScansAreNotDegenerate) {
-  SourceMonitor m("lion", sourceTestsFromConfig("lion", HeroConfig{}));
+  SourceMonitor m("lion", sourceTestsFromConfig(HeroSource::kLion, HeroConfig{}));
   m.kappa(1.0, 25.0, /*aided=*/true);
   EXPECT_FALSE(m.degenerate()) << "the wheel factor observes the direction the scene does not";
   EXPECT_DOUBLE_EQ(m.lastKappa(), 25.0);

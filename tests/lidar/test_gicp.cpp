@@ -89,7 +89,7 @@ TEST(Gicp, GradientAndHessianMatchNumericalDerivatives) {
   // The same points seen from the source frame: zero residuals at T_true.
   const PreprocessedCloud source(test::transformPoints(T_true.inverse(), p_W), 10, 1e-3);
   GicpConfig cfg;
-  cfg.robust_kernel = "none";
+  cfg.robust_kernel = RobustKernel::kNone;
   const Gicp gicp(cfg);
 
   auto numeric = [&](const FrozenCost& F, const Pose& T, Vec6* grad, Mat6* hess) {
@@ -166,13 +166,13 @@ TEST(Gicp, RobustKernelsConvergeWithOutliers) {
   const Pose T_true = makePose(expSO3(Vec3(0.0, 0.05, -0.1)), Vec3(-0.4, 0.2, 0.1));
   const PreprocessedCloud target = makeCloud(tgt_pts);
   const PreprocessedCloud source = makeCloud(test::transformPoints(T_true.inverse(), src_w));
-  for (const char* k : {"huber", "cauchy"}) {
+  for (const RobustKernel k : {RobustKernel::kHuber, RobustKernel::kCauchy}) {
     GicpConfig cfg;
     cfg.robust_kernel = k;
     const GicpResult r = Gicp(cfg).align(target, source);
-    EXPECT_TRUE(r.converged) << k;
-    EXPECT_LT(translationError(r.T_target_source, T_true), 0.02) << k;
-    EXPECT_LT(rotationErrorDeg(r.T_target_source, T_true), 0.2) << k;
+    EXPECT_TRUE(r.converged) << cfg::enumName(k);
+    EXPECT_LT(translationError(r.T_target_source, T_true), 0.02) << cfg::enumName(k);
+    EXPECT_LT(rotationErrorDeg(r.T_target_source, T_true), 0.2) << cfg::enumName(k);
   }
 }
 

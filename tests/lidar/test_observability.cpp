@@ -28,7 +28,7 @@ void withNormals(const std::vector<test::Rect>& rects, std::size_t n, unsigned s
   }
 }
 
-ObservabilityConfig metric(const char* m) {
+ObservabilityConfig metric(ObservabilityMetric m) {
   ObservabilityConfig c;
   c.metric = m;
   return c;
@@ -42,7 +42,7 @@ TEST(Observability, BoxRoomMatchesClosedFormAndIsWellConditioned) {
   Vec3 count = Vec3::Zero();
   for (const auto& n : nrm) count += n.cwiseAbs();
   ASSERT_EQ(count.sum(), 6000.0);
-  const ObservabilityResult r = computeObservability(pts, nrm, metric("paper"));
+  const ObservabilityResult r = computeObservability(pts, nrm, metric(ObservabilityMetric::kPaper));
   EXPECT_EQ(r.num_points, 6000u);
   EXPECT_NEAR((r.A_t - Mat3(count.asDiagonal())).norm(), 0.0, 1e-9);
   Vec3 sorted = count;
@@ -67,8 +67,8 @@ TEST(Observability, SchurVariantEqualsMarginalInformation) {
   for (const auto& f : test::boxFaces(Vec3(3, 0, -1), Vec3(4, 1, 2))) rects.push_back(f);
   std::vector<Vec3> pts, nrm;
   withNormals(rects, 8000, 2, &pts, &nrm);
-  const ObservabilityResult paper = computeObservability(pts, nrm, metric("paper"));
-  const ObservabilityResult schur = computeObservability(pts, nrm, metric("schur"));
+  const ObservabilityResult paper = computeObservability(pts, nrm, metric(ObservabilityMetric::kPaper));
+  const ObservabilityResult schur = computeObservability(pts, nrm, metric(ObservabilityMetric::kSchur));
   EXPECT_TRUE(schur.schur);
   // Oracle: the Schur complement is the inverse of the translation block of A^-1.
   const Mat6 Ainv = paper.A.inverse();
@@ -87,32 +87,32 @@ TEST(Observability, CorridorIsUnobservableAlongItsAxis) {
                                             {2, -1.0, Vec3(-30, -1.5, -1), Vec3(30, 1.5, -1)}};
   std::vector<Vec3> pts, nrm;
   withNormals(corridor, 6000, 3, &pts, &nrm);
-  for (const char* m : {"paper", "schur"}) {
+  for (const ObservabilityMetric m : {ObservabilityMetric::kPaper, ObservabilityMetric::kSchur}) {
     const ObservabilityResult r = computeObservability(pts, nrm, metric(m));
-    EXPECT_TRUE(std::isinf(r.kappa)) << m << " kappa " << r.kappa;
+    EXPECT_TRUE(std::isinf(r.kappa)) << cfg::enumName(m) << " kappa " << r.kappa;
     EXPECT_TRUE(r.degenerate);
-    EXPECT_NEAR(std::abs(r.eigenvectors.col(0).x()), 1.0, 1e-9) << m;
-    EXPECT_NEAR(r.eigenvalues[0], 0.0, 1e-9) << m;
+    EXPECT_NEAR(std::abs(r.eigenvectors.col(0).x()), 1.0, 1e-9) << cfg::enumName(m);
+    EXPECT_NEAR(r.eigenvalues[0], 0.0, 1e-9) << cfg::enumName(m);
   }
   // With normals estimated from the points' GICP covariances: still huge.
   const PreprocessedCloud cloud(voxelGridDownsample(test::samplePoints(corridor, 40000, 4, 0.002), 0.2).points, 10,
                                 1e-3);
-  const ObservabilityResult est = computeObservability(cloud, metric("paper"));
+  const ObservabilityResult est = computeObservability(cloud, metric(ObservabilityMetric::kPaper));
   EXPECT_GT(est.kappa, 100.0);
   EXPECT_GT(std::abs(est.eigenvectors.col(0).x()), 0.99);
   // The same estimate in a closed room is small.
   const PreprocessedCloud room(
       voxelGridDownsample(test::samplePoints(test::boxFaces(Vec3(-5, -5, -2), Vec3(5, 5, 3)), 40000, 5, 0.002), 0.2).points,
       10, 1e-3);
-  EXPECT_LT(computeObservability(room, metric("paper")).kappa, 3.0);
-  EXPECT_LT(computeObservability(room, metric("schur")).kappa, 5.0);
+  EXPECT_LT(computeObservability(room, metric(ObservabilityMetric::kPaper)).kappa, 3.0);
+  EXPECT_LT(computeObservability(room, metric(ObservabilityMetric::kSchur)).kappa, 5.0);
 }
 
 TEST(Observability, EmptyAndMismatchedInput) {
-  const ObservabilityResult r = computeObservability(std::vector<Vec3>{}, std::vector<Vec3>{}, metric("paper"));
+  const ObservabilityResult r = computeObservability(std::vector<Vec3>{}, std::vector<Vec3>{}, metric(ObservabilityMetric::kPaper));
   EXPECT_EQ(r.num_points, 0u);
   EXPECT_TRUE(std::isinf(r.kappa));
-  EXPECT_THROW(computeObservability(std::vector<Vec3>(2), std::vector<Vec3>(1), metric("paper")), std::invalid_argument);
+  EXPECT_THROW(computeObservability(std::vector<Vec3>(2), std::vector<Vec3>(1), metric(ObservabilityMetric::kPaper)), std::invalid_argument);
 }
 
 }  // namespace

@@ -189,7 +189,7 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
     return runOnSimulation(cal, 27.0, EstimatorMethod::kLion, [&](LionConfig& c) {
       c.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
       c.extrinsics.estimate_online = true;
-      c.odometry.long_baseline_keyframes = long_baseline_keyframes;
+      c.long_baseline.keyframes = long_baseline_keyframes;
     });
   };
   const SimRun plain = calibrate(0), linked = calibrate(10);
@@ -228,15 +228,15 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
   EXPECT_EQ(plain.summary.long_baseline_factors, 0u);
 }
 
-// Beyond the paper: the wheel factor (on by default, odometry.wheel_factor) against the
+// Beyond the paper: the wheel factor (on by default, wheel_factor.enabled) against the
 // paper's lidar-inertial LION in the shaft, where scan matching slips along the axis; and
 // the variant with the wheel factor on degenerate scans only.
 TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
   const sim::Scenario& m = mine();
-  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
+  const SimRun plain = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) { c.wheel_factor.enabled = false; });
   const SimRun wheel = runOnSimulation(m, 40.0, EstimatorMethod::kLion);
   const SimRun gated = runOnSimulation(m, 40.0, EstimatorMethod::kLion, [](LionConfig& c) {
-    c.odometry.wheel_factor_only_degenerate = true;
+    c.wheel_factor.only_degenerate = true;
   });
   const EvalResult ep = evaluateRun(plain.gt, plain.odometry);
   const EvalResult ew = evaluateRun(wheel.gt, wheel.odometry);
@@ -265,7 +265,7 @@ TEST(LionSim, WheelFactorStopsTheSlipInTheShaft) {
 
 // Wheels that suddenly read 60 % fast for 8 s in the shaft (an injected slip patch): the
 // wheel factor is skipped while the wheel speed's change since the last used wheel factor
-// exceeds the IMU-integrated change by more than odometry.wheel_gate_speed, and the slip
+// exceeds the IMU-integrated change by more than wheel_factor.gate_speed, and the slip
 // does not reach the estimate.
 TEST(LionSim, WheelGateSkipsASlipPatch) {
   const sim::Scenario& m = mine();
@@ -277,7 +277,7 @@ TEST(LionSim, WheelGateSkipsASlipPatch) {
     return true;
   };
   const SimRun gated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, {}, slip);
-  const SimRun ungated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_gate_speed = 0.0; }, slip);
+  const SimRun ungated = runOnSimulation(m, 30.0, EstimatorMethod::kLion, [](LionConfig& c) { c.wheel_factor.gate_speed = 0.0; }, slip);
   const EvalResult eg = evaluateRun(gated.gt, gated.odometry);
   const EvalResult eu = evaluateRun(ungated.gt, ungated.odometry);
   std::printf("injected slip: gate 0.2 m/s final %.3f m (%zu wheel factors skipped) | no gate %.3f m\n",
@@ -329,10 +329,10 @@ TEST(LionSim, ZeroVelocityUpdateHoldsThePoseDuringAStop) {
   // Lidar-inertial (no wheel factor): the zero-velocity update against scan matching alone.
   // (With the default wheel factor the wheels' zero speed also holds the stop: measured
   // without the update 2.4 cm, 1.22 mrad.)
-  const SimRun on = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) { c.odometry.wheel_factor = false; });
+  const SimRun on = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) { c.wheel_factor.enabled = false; });
   const SimRun off = runOnSimulation(s, duration, EstimatorMethod::kLion, [](LionConfig& c) {
-    c.odometry.zero_velocity_update = false;
-    c.odometry.wheel_factor = false;
+    c.zero_velocity.enabled = false;
+    c.wheel_factor.enabled = false;
   });
   ASSERT_FALSE(on.gt.empty());
   // The stop: the longest ground-truth interval at rest after the start.

@@ -22,7 +22,7 @@ struct LidarMeasurement {
 };
 
 /// A relative lidar pose from an older keyframe of the window (at t_from) to the new
-/// keyframe: a long-baseline lidar factor (OdometryConfig::long_baseline_keyframes).
+/// keyframe: a long-baseline lidar factor (LongBaselineConfig::keyframes).
 struct LidarLink {
   double t_from = 0.0;                  ///< time of the older keyframe [s] (exactly as added)
   LidarMeasurement measurement;         ///< T_Lfrom_Lcurr and its information

@@ -43,9 +43,8 @@ struct WioStats {
 
 class WheelInertialOdometry {
  public:
-  /// T_B_wheel: the wheel (base) frame in the IMU body frame; config.T_B_wheel when absent.
-  /// Throws ConfigError for an invalid config.
-  WheelInertialOdometry(const WioConfig& config, const ImuConfig& imu, std::optional<Pose> T_B_wheel = std::nullopt);
+  /// wheel: the wheel frame (T_B_wheel) and speed scale. Throws ConfigError for an invalid config.
+  WheelInertialOdometry(const WioConfig& config, const ImuConfig& imu, const WheelConfig& wheel);
 
   /// Returns the output at this sample's time, or nothing while initializing and for a
   /// dropped sample.
@@ -83,6 +82,7 @@ class WheelInertialOdometry {
 
   WioConfig config_;
   ImuConfig imu_config_;
+  double wheel_speed_scale_ = 1.0;   ///< wheel.speed_scale
   Pose T_B_O_;
   WioEkf ekf_;
   WioStats stats_;

@@ -1,5 +1,6 @@
 #pragma once
 /// Sensor sections of the config: imu, lidar, wheel, extrinsics.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -8,69 +9,66 @@
 
 namespace lion {
 
+/// IMU topic, noise model (continuous-time densities), gravity, rate and saturation.
 struct ImuConfig : cfg::Section {
   std::string topic = "/imu/data";
-  double accel_noise_density = 0.002;   ///< [m/s^2/sqrt(Hz)]
-  double gyro_noise_density = 0.0002;   ///< [rad/s/sqrt(Hz)]
-  double accel_random_walk = 1.0e-4;    ///< [m/s^3/sqrt(Hz)]
-  double gyro_random_walk = 1.0e-5;     ///< [rad/s^2/sqrt(Hz)]
-  double gravity = 9.81;                ///< [m/s^2]
-  double rate = 200.0;                  ///< nominal rate [Hz], for gap detection
-  double accel_saturation = 160.0;      ///< readings at or above this magnitude are saturated [m/s^2]
-  double gyro_saturation = 34.9;        ///< [rad/s]
+  double accel_noise_density = 0.002;
+  double gyro_noise_density = 0.0002;
+  double accel_random_walk = 1.0e-4;
+  double gyro_random_walk = 1.0e-5;
+  double gravity = 9.81;
+  double rate = 200.0;
+  double accel_saturation = 160.0;
+  double gyro_saturation = 34.9;
 
   template <class V>
   void visit(V& v) {
-    v("topic", topic);
-    v("accel_noise_density", accel_noise_density, cfg::positive());
-    v("gyro_noise_density", gyro_noise_density, cfg::positive());
-    v("accel_random_walk", accel_random_walk, cfg::positive());
-    v("gyro_random_walk", gyro_random_walk, cfg::positive());
-    v("gravity", gravity, cfg::range(9.7, 9.9));
-    v("rate", rate, cfg::range(1.0, 10000.0));
-    v("accel_saturation", accel_saturation, cfg::positive());
-    v("gyro_saturation", gyro_saturation, cfg::positive());
+    v("topic", topic, cfg::any(), "ROS topic of the sensor_msgs/Imu messages");
+    v("accel_noise_density", accel_noise_density, cfg::positive(), "accelerometer white noise [m/s^2/sqrt(Hz)]");
+    v("gyro_noise_density", gyro_noise_density, cfg::positive(), "gyroscope white noise [rad/s/sqrt(Hz)]");
+    v("accel_random_walk", accel_random_walk, cfg::positive(), "accelerometer bias random walk [m/s^3/sqrt(Hz)]");
+    v("gyro_random_walk", gyro_random_walk, cfg::positive(), "gyroscope bias random walk [rad/s^2/sqrt(Hz)]");
+    v("gravity", gravity, cfg::range(9.7, 9.9), "magnitude of gravity [m/s^2]");
+    v("rate", rate, cfg::range(1.0, 10000.0), "nominal sample rate, for gap detection [Hz]");
+    v("accel_saturation", accel_saturation, cfg::positive(),
+      "a specific-force reading at or above this magnitude is saturated [m/s^2]");
+    v("gyro_saturation", gyro_saturation, cfg::positive(), "an angular-rate reading at or above this magnitude is saturated [rad/s]");
   }
   std::string validate() const { return topic.empty() ? "topic must not be empty" : ""; }
 };
 
+/// Where the per-point time of a lidar cloud comes from: kAuto picks a field from the
+/// decoder's table of known time fields; kNone ignores time fields; the others name the
+/// PointCloud2 field to use.
+enum class LidarTimeField { kAuto, kTime, kT, kTimestamp, kOffsetTime, kNone };
+constexpr std::array<const char*, 6> enumNames(LidarTimeField) {
+  return {"auto", "time", "t", "timestamp", "offset_time", "none"};
+}
+
+/// Lidar topic, range gate, sweep rate and per-point time.
 struct LidarConfig : cfg::Section {
   std::string topic = "/velodyne_points";
-  double min_range = 0.5;               ///< [m]
-  double max_range = 100.0;             ///< [m]
-  double rate = 10.0;                   ///< nominal sweep rate [Hz]
-  /// Per-point time: "auto" picks from the field table (and logs it); otherwise the field
-  /// name to use ("time", "t", "timestamp", "offset_time", "none").
-  std::string time_field = "auto";
-  /// With no per-point time: derive it from the azimuth of a spinning lidar, or leave 0.
+  double min_range = 0.5;
+  double max_range = 100.0;
+  double rate = 10.0;
+  LidarTimeField time_field = LidarTimeField::kAuto;
   bool derive_time_from_azimuth = true;
 
   template <class V>
   void visit(V& v) {
-    v("topic", topic);
-    v("min_range", min_range, cfg::nonNegative());
-    v("max_range", max_range, cfg::positive());
-    v("rate", rate, cfg::range(0.1, 1000.0));
-    v("time_field", time_field, cfg::oneOf({"auto", "time", "t", "timestamp", "offset_time", "none"}));
-    v("derive_time_from_azimuth", derive_time_from_azimuth);
+    v("topic", topic, cfg::any(), "ROS topic of the sensor_msgs/PointCloud2 messages");
+    v("min_range", min_range, cfg::nonNegative(), "points closer than this are dropped [m]");
+    v("max_range", max_range, cfg::positive(), "points farther than this are dropped [m]");
+    v("rate", rate, cfg::range(0.1, 1000.0), "nominal sweep rate [Hz]");
+    v("time_field", time_field, cfg::any(),
+      "per-point time field: auto picks one from the known fields (and logs it), none ignores them");
+    v("derive_time_from_azimuth", derive_time_from_azimuth, cfg::any(),
+      "without a per-point time: derive it from the azimuth of a spinning lidar (else 0)");
   }
   std::string validate() const {
     if (topic.empty()) return "topic must not be empty";
     if (max_range <= min_range) return "max_range must be larger than min_range";
     return "";
-  }
-};
-
-struct WheelConfig : cfg::Section {
-  std::string topic = "/wheel/odom";
-  double speed_noise = 0.05;            ///< forward speed std when the message carries none [m/s]
-  double yaw_rate_noise = 0.05;         ///< [rad/s]
-
-  template <class V>
-  void visit(V& v) {
-    v("topic", topic);
-    v("speed_noise", speed_noise, cfg::positive());
-    v("yaw_rate_noise", yaw_rate_noise, cfg::positive());
   }
 };
 
@@ -81,36 +79,50 @@ struct PoseConfig : cfg::Section {
 
   template <class V>
   void visit(V& v) {
-    v("translation", translation, cfg::ofSize(3));
-    v("rotation_xyzw", rotation_xyzw, cfg::ofSize(4));
+    v("translation", translation, cfg::ofSize(3), "translation [m]");
+    v("rotation_xyzw", rotation_xyzw, cfg::ofSize(4), "unit quaternion (x, y, z, w)");
   }
   std::string validate() const;
   Pose toPose() const;
   static PoseConfig fromPose(const Pose& T);
 };
 
+/// Wheel odometry: topic, noise when the message carries none, speed scale and the wheel
+/// (base) frame. Read by the LION wheel factor and zero-velocity test and by the WIO.
+struct WheelConfig : cfg::Section {
+  std::string topic = "/wheel/odom";
+  double speed_noise = 0.05;
+  double yaw_rate_noise = 0.05;
+  double speed_scale = 1.0;
+  PoseConfig T_B_wheel;
+
+  template <class V>
+  void visit(V& v) {
+    v("topic", topic, cfg::any(), "ROS topic of the nav_msgs/Odometry wheel messages");
+    v("speed_noise", speed_noise, cfg::positive(), "forward speed std when the message carries none [m/s]");
+    v("yaw_rate_noise", yaw_rate_noise, cfg::positive(), "yaw rate std when the message carries none [rad/s]");
+    v("speed_scale", speed_scale, cfg::range(0.5, 2.0), "multiplies the measured forward speed (calibration)");
+    v("T_B_wheel", T_B_wheel, cfg::any(), "the wheel (base) frame in the IMU body frame B");
+  }
+};
+
+/// The lidar-IMU extrinsic and its optional online estimation in the smoother.
 struct ExtrinsicsConfig : cfg::Section {
-  PoseConfig T_B_L;                     ///< maps lidar points into the IMU body frame
-  /// Estimate T_B_L in the smoother (prior: T_B_L with the sigmas below). Off by default:
-  /// started from the true extrinsic, the online estimate wanders (z by ~10 cm over the
-  /// long tunnel runs) and costs accuracy (tunnel-b2: 3.30 % online, 0.70 % fixed); turn
-  /// it on to calibrate (the `calibration` scenario: y within 1 cm after ~20 s of motion).
+  PoseConfig T_B_L;
   bool estimate_online = false;
-  double prior_sigma_translation = 0.2; ///< [m]
-  double prior_sigma_rotation = 0.0873; ///< [rad] (5 deg)
-  /// With estimate_online: every this many seconds the smoother computes the extrinsic's
-  /// marginal covariance (about a Ceres covariance of one pose, ~2 ms), reported in
-  /// extrinsics.csv and the run summary: a direction whose sigma stays near its prior has
-  /// not been observed by the motion so far [s]; 0: never.
+  double prior_sigma_translation = 0.2;
+  double prior_sigma_rotation = 0.0873;
   double covariance_interval = 1.0;
 
   template <class V>
   void visit(V& v) {
-    v("T_B_L", T_B_L);
-    v("estimate_online", estimate_online);
-    v("prior_sigma_translation", prior_sigma_translation, cfg::positive());
-    v("prior_sigma_rotation", prior_sigma_rotation, cfg::positive());
-    v("covariance_interval", covariance_interval, cfg::nonNegative());
+    v("T_B_L", T_B_L, cfg::any(), "maps lidar points into the IMU body frame B");
+    v("estimate_online", estimate_online, cfg::any(),
+      "estimate T_B_L in the smoother with a prior at T_B_L (off: T_B_L is held fixed); for calibration runs");
+    v("prior_sigma_translation", prior_sigma_translation, cfg::positive(), "prior std of the online extrinsic's translation [m]");
+    v("prior_sigma_rotation", prior_sigma_rotation, cfg::positive(), "prior std of the online extrinsic's rotation [rad]");
+    v("covariance_interval", covariance_interval, cfg::nonNegative(),
+      "with estimate_online: period of the extrinsic's marginal covariance (extrinsics.csv, run summary); 0: never [s]");
   }
 };
 

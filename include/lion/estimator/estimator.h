@@ -26,12 +26,12 @@ struct EstimatorSummary {
   std::size_t scans = 0;
   std::size_t keyframes = 0;
   std::size_t scans_without_lidar_factor = 0;
-  std::size_t scans_degenerate = 0;  ///< lidar factors with degenerate directions removed (odometry.degeneracy_aware)
-  std::size_t scans_standstill = 0;  ///< keyframes with the zero-velocity update (odometry.zero_velocity_update)
-  std::size_t wheel_factors = 0;     ///< keyframes with a wheel factor (odometry.wheel_factor)
-  std::size_t long_baseline_factors = 0;  ///< long-baseline lidar factors (odometry.long_baseline_keyframes)
+  std::size_t scans_degenerate = 0;  ///< lidar factors with degenerate directions removed (degeneracy.enabled)
+  std::size_t scans_standstill = 0;  ///< keyframes with the zero-velocity update (zero_velocity.enabled)
+  std::size_t wheel_factors = 0;     ///< keyframes with a wheel factor (wheel_factor.enabled)
+  std::size_t long_baseline_factors = 0;  ///< long-baseline lidar factors (long_baseline.keyframes)
   std::size_t long_baseline_rejected = 0; ///< ... whose GICP failed the checks of the scan-to-scan factor (or the smoother ignored)
-  std::size_t wheel_factors_gated = 0;  ///< wheel factors skipped: wheels disagree with the IMU (odometry.wheel_gate_speed)
+  std::size_t wheel_factors_gated = 0;  ///< wheel factors skipped: wheels disagree with the IMU (wheel_factor.gate_speed)
   std::size_t odometry_outputs = 0;
   double mean_frontend_ms = 0.0;
   double mean_backend_ms = 0.0;

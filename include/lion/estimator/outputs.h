@@ -18,7 +18,7 @@ struct KeyframeOutput {
   ImuBias bias;
   Pose T_B_L = Pose::Identity();        ///< current extrinsic estimate
   bool lidar_used = false;              ///< a lidar factor was added for this keyframe
-  bool standstill = false;              ///< zero-velocity update instead of scan matching (odometry.zero_velocity_update)
+  bool standstill = false;              ///< zero-velocity update instead of scan matching (zero_velocity.enabled)
   /// Standard deviations of T_B_L [rotation rad (right perturbation); translation m, in B]
   /// from the latest extrinsic covariance (extrinsics.covariance_interval); NaN while the
   /// extrinsic is fixed or before the first covariance.
@@ -33,8 +33,8 @@ struct ObservabilityOutput {
   Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Identity();  ///< columns, in the lidar frame
   double kappa_schur = 0.0;             ///< the Schur-complement variant, for comparison
   bool degenerate = false;              ///< kappa above the configured threshold
-  bool wheel_aided = false;             ///< the keyframe got a wheel factor (odometry.wheel_factor)
-  bool wheel_slip = false;              ///< its wheel factor was skipped: wheels slipping (odometry.wheel_gate_speed)
+  bool wheel_aided = false;             ///< the keyframe got a wheel factor (wheel_factor.enabled)
+  bool wheel_slip = false;              ///< its wheel factor was skipped: wheels slipping (wheel_factor.gate_speed)
 };
 
 /// Input and estimator health, emitted once per processed scan and on state changes.

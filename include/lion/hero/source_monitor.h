@@ -30,9 +30,9 @@ struct SourceTests {
   double kappa_low = 7.0;
 };
 
-/// The tests a named source gets from the config: "lion" needs IMU and lidar and uses
-/// kappa; "wio" needs IMU and wheel. Throws std::invalid_argument for an unknown name.
-SourceTests sourceTestsFromConfig(const std::string& name, const HeroConfig& config);
+/// The tests a source gets from the config: lion needs IMU and lidar and uses kappa; wio
+/// needs IMU and wheel.
+SourceTests sourceTestsFromConfig(HeroSource source, const HeroConfig& config);
 
 class SourceMonitor {
  public:

@@ -58,7 +58,6 @@ class Gicp {
 
  private:
   GicpConfig config_;
-  int kernel_ = 0;  ///< 0 none, 1 huber, 2 cauchy
   struct Arena;                  ///< TBB task arena, only when num_threads > 1
   std::unique_ptr<Arena> arena_;
 };

@@ -1,0 +1,173 @@
+// configMarkdown(): docs/configuration.md, generated from the config visitor.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "lion/config/lion_config.h"
+
+namespace lion {
+namespace {
+
+std::string number(double x) {
+  std::ostringstream os;
+  os << std::setprecision(10) << x;
+  return os.str();
+}
+
+/// A default value as `lion config --dump` writes it.
+template <class T>
+std::string yamlValue(const T& value) {
+  YAML::Emitter e;
+  if constexpr (cfg::kIsEnum<T>) {
+    e << cfg::enumName(value);
+  } else if constexpr (cfg::kIsEnumList<T>) {
+    std::vector<std::string> names;
+    for (const auto& x : value) names.push_back(cfg::enumName(x));
+    e << YAML::Flow << names;
+  } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+    e << YAML::Flow << value;
+  } else if constexpr (std::is_same_v<T, double>) {
+    e << YAML::Precision(10) << value;
+  } else {
+    e << value;
+  }
+  return e.c_str();
+}
+
+template <class E>
+std::string names() {
+  std::string out;
+  for (const std::string& n : cfg::enumChoices<E>()) out += (out.empty() ? "`" : ", `") + n + "`";
+  return out;
+}
+
+std::string range(const cfg::Constraint& c) {
+  const bool lo = std::isfinite(c.lo), hi = std::isfinite(c.hi);
+  if (lo && hi) return (c.lo_open ? "(" : "[") + number(c.lo) + ", " + number(c.hi) + (c.hi_open ? ")" : "]");
+  if (lo) return (c.lo_open ? "> " : ">= ") + number(c.lo);
+  if (hi) return (c.hi_open ? "< " : "<= ") + number(c.hi);
+  return "";
+}
+
+template <class T>
+std::pair<std::string, std::string> typeAndAllowed(const cfg::Constraint& c) {
+  if constexpr (cfg::kIsEnum<T>) {
+    return {"enum", names<T>()};
+  } else if constexpr (cfg::kIsEnumList<T>) {
+    return {"list of enums", names<typename T::value_type>()};
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return {"bool", "`true`, `false`"};
+  } else if constexpr (std::is_integral_v<T>) {
+    return {"int", range(c)};
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return {"float", range(c)};
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    return {c.size ? "list of " + std::to_string(c.size) + " floats" : "list of floats", ""};
+  } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+    return {"list of strings", c.choices.empty() ? "" : cfg::describe(c)};
+  } else {
+    return {"string", c.choices.empty() ? "" : cfg::describe(c)};
+  }
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
+/// Splits "text [unit]" into ("text", "unit").
+std::pair<std::string, std::string> splitUnit(const std::string& doc) {
+  const auto open = doc.rfind(" [");
+  if (doc.empty() || doc.back() != ']' || open == std::string::npos) return {doc, ""};
+  return {doc.substr(0, open), doc.substr(open + 2, doc.size() - open - 3)};
+}
+
+/// One table row per field of a section; nested sections become dotted keys.
+class RowWriter {
+ public:
+  RowWriter(std::ostream& out, std::string prefix, std::string context)
+      : out_(out), prefix_(std::move(prefix)), context_(std::move(context)) {}
+
+  template <class T>
+  void operator()(const char* key, T& value, const cfg::Constraint& c = {}, const char* doc = "") {
+    const std::string name = prefix_ + key;
+    if constexpr (cfg::kIsSection<T>) {
+      RowWriter sub(out_, name + ".", context_ + doc + ": ");
+      value.visit(sub);
+    } else {
+      const auto [type, allowed] = typeAndAllowed<T>(c);
+      const auto [text, unit] = splitUnit(doc);
+      out_ << "| `" << name << "` | " << type << " | `" << escape(yamlValue(value)) << "` | " << escape(allowed) << " | "
+           << escape(unit) << " | " << escape(context_ + text) << " |\n";
+    }
+  }
+
+ private:
+  std::ostream& out_;
+  std::string prefix_;
+  std::string context_;
+};
+
+/// One heading and table per section of the root.
+class SectionWriter {
+ public:
+  explicit SectionWriter(std::ostream& out) : out_(out) {}
+
+  template <class T>
+  void operator()(const char* key, T& value, const cfg::Constraint& = {}, const char* doc = "") {
+    static_assert(cfg::kIsSection<T>, "the root holds sections only");
+    out_ << "\n## `" << key << "`\n\n" << doc << ".\n\n"
+         << "| key | type | default | allowed | unit | description |\n"
+         << "|---|---|---|---|---|---|\n";
+    RowWriter rows(out_, std::string(key) + ".", "");
+    value.visit(rows);
+  }
+
+ private:
+  std::ostream& out_;
+};
+
+class IndexWriter {
+ public:
+  explicit IndexWriter(std::ostream& out) : out_(out) {}
+  template <class T>
+  void operator()(const char* key, T&, const cfg::Constraint& = {}, const char* doc = "") {
+    out_ << "- [`" << key << "`](#" << key << "): " << doc << "\n";
+  }
+
+ private:
+  std::ostream& out_;
+};
+
+}  // namespace
+
+std::string configMarkdown() {
+  std::ostringstream out;
+  out << "# Configuration\n\n"
+         "<!-- Generated by `lion config --markdown` from the config visitor (include/lion/config/);\n"
+         "     do not edit: tests/config fails when this file differs from the generator. -->\n\n"
+         "A LION config is a YAML file with the sections below; `lion run --config FILE` and\n"
+         "`lion_node` (`~config`) read it. Keys a file does not name keep their defaults. An unknown\n"
+         "key, a value out of its range or a name not among the allowed values is an error that\n"
+         "names the key (dotted path); a key that moved names its new place. `lion config --config\n"
+         "FILE --dump` prints the effective configuration, with these descriptions as comments.\n"
+         "In lion_node every key is also a private ROS parameter `section/key`.\n\n";
+  LionConfig config;
+  IndexWriter index(out);
+  config.visit(index);
+  SectionWriter sections(out);
+  config.visit(sections);
+  out << "\n## Moved keys\n\n"
+         "Keys of earlier configs that have moved; reading one is an error that names the new key.\n\n"
+         "| old key | new key |\n|---|---|\n";
+  for (const cfg::MovedKey& m : movedConfigKeys()) out << "| `" << m.from << "` | `" << m.to << "` |\n";
+  return out.str();
+}
+
+}  // namespace lion
