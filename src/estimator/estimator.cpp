@@ -49,10 +49,10 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),
       wheel_guard("wheel", 0.5),
       gicp(c.gicp),
-      lidar_acceptance(c.odometry),
-      standstill(c.odometry, c.smoother.lidar_covariance_scale),
-      wheel_aiding(c.odometry, c.wio.T_B_wheel.toPose(), c.wio.wheel_speed_scale),
-      long_baseline(c.odometry, c.lidar.rate, c.smoother.window),
+      lidar_acceptance(c.lidar_acceptance, c.degeneracy),
+      standstill(c.zero_velocity, c.smoother.lidar_covariance_scale),
+      wheel_aiding(c.wheel_factor, c.wheel.T_B_wheel.toPose(), c.wheel.speed_scale),
+      long_baseline(c.long_baseline, c.lidar.rate, c.smoother.window),
       T_B_L(c.extrinsics.T_B_L.toPose()),
       propagator(propagatorOptions(c)) {
   imu_noise = imuNoiseFromConfig(c.imu);
@@ -114,7 +114,7 @@ void Estimator::addLidar(const LidarScan& scan) {
 void Estimator::addWheel(const WheelSample& w) {
   Impl& d = *impl_;
   const InputVerdict v = d.wheel_guard.check(w.t, isFinite(w));
-  if (v == InputVerdict::kAccept && (d.config.odometry.wheel_factor || d.config.odometry.zero_velocity_update)) {
+  if (v == InputVerdict::kAccept && (d.config.wheel_factor.enabled || d.config.zero_velocity.enabled)) {
     d.wheel.push_back(w);
     while (d.wheel.size() > 2 && d.wheel.front().t < w.t - 2.0) d.wheel.pop_front();
   }

@@ -20,7 +20,7 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 /// metric in kappa / eigen*, the Schur complement in kappa_schur.
 void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, ObservabilityOutput& obs) {
   const ObservabilityResult o = computeObservability(cloud, oc);
-  oc.metric = (oc.metric == "paper") ? "schur" : "paper";
+  oc.metric = (oc.metric == ObservabilityMetric::kPaper) ? ObservabilityMetric::kSchur : ObservabilityMetric::kPaper;
   const ObservabilityResult o2 = observabilityFromInformation(o.A, o.num_points, oc);  // same A, other metric
   obs.kappa = o.kappa;
   obs.eigenvalues = o.eigenvalues;
@@ -162,7 +162,7 @@ void Estimator::Impl::observe(ScanFrame& f) const {
 }
 
 /// The wheel factor: on every keyframe with wheel data (with
-/// odometry.wheel_factor_only_degenerate only where the scan is degenerate), unless the
+/// wheel_factor.only_degenerate only where the scan is degenerate), unless the
 /// slip gate skips it.
 void Estimator::Impl::aidWithWheels(ScanFrame& f) {
   f.wheel = wheel_aiding.keyframe(f.t_end, wheel, last_kf.state, f.predicted, f.obs.degenerate, f.imu_gap);
@@ -174,7 +174,7 @@ void Estimator::Impl::aidWithWheels(ScanFrame& f) {
   f.obs.wheel_aided = f.wheel.velocity.has_value();
 }
 
-/// The long-baseline lidar factor (odometry.long_baseline_keyframes), not while standing still.
+/// The long-baseline lidar factor (long_baseline.keyframes), not while standing still.
 void Estimator::Impl::linkLongBaseline(ScanFrame& f) {
   if (f.standstill || !f.have_scan) return;
   const auto t_link = Clock::now();
@@ -197,7 +197,7 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
   ++summary.keyframes;
   if (!f.lidar.measurement) ++summary.scans_without_lidar_factor;
 
-  const double max_speed = config.odometry.max_speed;
+  const double max_speed = config.smoother.max_speed;
   const bool diverged =
       !res.ok || res.latest.state.v_W.norm() > max_speed || !res.latest.state.T_W_B.matrix().allFinite();
   if (!diverged) {
@@ -242,7 +242,7 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
   health.scans_processed = summary.keyframes;
   health.scans_without_lidar_factor = summary.scans_without_lidar_factor;
   if (!lidar_used) {
-    const auto max_failures = static_cast<std::size_t>(config.odometry.max_consecutive_lidar_failures);
+    const auto max_failures = static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures);
     updateHealth(f.t_end, consecutive_lidar_failures >= max_failures ? HealthState::kError : HealthState::kWarn,
                  HealthEvent::kLidarRejected, f.lidar.describe(), f.lidar.rejection);
   } else if (f.after_gap) {

@@ -6,14 +6,14 @@
 
 namespace lion {
 
-LidarAcceptance::LidarAcceptance(const OdometryConfig& o)
+LidarAcceptance::LidarAcceptance(const LidarAcceptanceConfig& o, const DegeneracyConfig& d)
     : min_inlier_ratio_(o.min_inlier_ratio),
       min_inliers_(o.min_inliers),
       max_deviation_translation_(o.max_guess_deviation_translation),
       max_deviation_rotation_(o.max_guess_deviation_rotation),
-      degeneracy_aware_(o.degeneracy_aware),
-      degeneracy_ratio_(o.degeneracy_ratio),
-      degenerate_weight_(o.degenerate_weight) {}
+      degeneracy_aware_(d.enabled),
+      degeneracy_ratio_(d.ratio),
+      degenerate_weight_(d.weight) {}
 
 LidarCheck LidarAcceptance::check(const GicpResult& r, const Pose& guess, std::size_t source_size) const {
   LidarCheck c;

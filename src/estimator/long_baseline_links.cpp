@@ -6,14 +6,14 @@
 
 namespace lion {
 
-LongBaselineLinks::LongBaselineLinks(const OdometryConfig& o, double lidar_rate, double smoother_window)
-    : keyframes_(static_cast<std::size_t>(o.long_baseline_keyframes)),
-      every_(static_cast<std::size_t>(o.long_baseline_every)) {
-  const int n = o.long_baseline_keyframes;
+LongBaselineLinks::LongBaselineLinks(const LongBaselineConfig& o, double lidar_rate, double smoother_window)
+    : keyframes_(static_cast<std::size_t>(o.keyframes)),
+      every_(static_cast<std::size_t>(o.every)) {
+  const int n = o.keyframes;
   // The older keyframe must still be in the window when the new one arrives, i.e. n - 1
   // keyframes before the previous one.
   if (n > 1 && static_cast<double>(n - 1) / lidar_rate >= smoother_window) {
-    spdlog::warn("odometry.long_baseline_keyframes {} at {} Hz reaches {:.2f} s back, beyond smoother.window {:.2f} s: "
+    spdlog::warn("long_baseline.keyframes {} at {} Hz reaches {:.2f} s back, beyond smoother.window {:.2f} s: "
                  "no long-baseline factor will be added",
                  n, lidar_rate, static_cast<double>(n) / lidar_rate, smoother_window);
   }

@@ -9,8 +9,8 @@ namespace lion {
 ScanToScanOdometry::ScanToScanOdometry(const LionConfig& c)
     : preprocess_(c.preprocess),
       range_{c.lidar.min_range, c.lidar.max_range},
-      min_inliers_(c.odometry.min_inliers),
-      min_inlier_ratio_(c.odometry.min_inlier_ratio),
+      min_inliers_(c.lidar_acceptance.min_inliers),
+      min_inlier_ratio_(c.lidar_acceptance.min_inlier_ratio),
       observability_(c.observability),
       imu_noise_(imuNoiseFromConfig(c.imu)),
       g_W_(0.0, 0.0, -c.imu.gravity),

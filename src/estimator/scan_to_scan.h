@@ -13,7 +13,7 @@ namespace lion {
 
 class ScanToScanOdometry {
  public:
-  /// Reads lidar.min_range / max_range, preprocess, gicp, odometry.min_inliers /
+  /// Reads lidar.min_range / max_range, preprocess, gicp, lidar_acceptance.min_inliers /
   /// min_inlier_ratio, observability, imu (noise, gravity) and extrinsics.T_B_L.
   explicit ScanToScanOdometry(const LionConfig& config);
 

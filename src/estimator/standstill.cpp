@@ -4,16 +4,16 @@
 
 namespace lion {
 
-StandstillDetector::StandstillDetector(const OdometryConfig& o, double lidar_covariance_scale)
-    : enabled_(o.zero_velocity_update),
-      max_speed_(o.zupt_max_speed),
-      max_gyro_deviation_(o.zupt_max_gyro_deviation),
-      max_accel_deviation_(o.zupt_max_accel_deviation),
-      max_wheel_speed_(o.zupt_max_wheel_speed),
-      max_wheel_yaw_rate_(o.zupt_max_wheel_yaw_rate),
-      require_wheels_(o.zupt_require_wheels),
-      sigma_translation_(o.zupt_sigma_translation),
-      sigma_rotation_(o.zupt_sigma_rotation),
+StandstillDetector::StandstillDetector(const ZeroVelocityConfig& o, double lidar_covariance_scale)
+    : enabled_(o.enabled),
+      max_speed_(o.max_speed),
+      max_gyro_deviation_(o.max_gyro_deviation),
+      max_accel_deviation_(o.max_accel_deviation),
+      max_wheel_speed_(o.max_wheel_speed),
+      max_wheel_yaw_rate_(o.max_wheel_yaw_rate),
+      require_wheels_(o.require_wheels),
+      sigma_translation_(o.sigma_translation),
+      sigma_rotation_(o.sigma_rotation),
       lidar_covariance_scale_(lidar_covariance_scale) {}
 
 bool StandstillDetector::standstill(double a, double b, const Vec3& v_W_prev, const ImuBuffer& imu,

@@ -6,15 +6,15 @@
 
 namespace lion {
 
-WheelAiding::WheelAiding(const OdometryConfig& o, const Pose& T_B_wheel, double speed_scale)
-    : enabled_(o.wheel_factor),
-      only_degenerate_(o.wheel_factor_only_degenerate),
-      sigma_forward_(o.wheel_speed_sigma),
-      sigma_lateral_(o.wheel_lateral_sigma),
-      sigma_vertical_(o.wheel_vertical_sigma),
-      window_(o.wheel_window),
-      gate_speed_(o.wheel_gate_speed),
-      gate_max_duration_(o.wheel_gate_max_duration),
+WheelAiding::WheelAiding(const WheelFactorConfig& o, const Pose& T_B_wheel, double speed_scale)
+    : enabled_(o.enabled),
+      only_degenerate_(o.only_degenerate),
+      sigma_forward_(o.speed_sigma),
+      sigma_lateral_(o.lateral_sigma),
+      sigma_vertical_(o.vertical_sigma),
+      window_(o.window),
+      gate_speed_(o.gate_speed),
+      gate_max_duration_(o.gate_max_duration),
       T_B_wheel_(T_B_wheel),
       speed_scale_(speed_scale) {}
 

@@ -3,7 +3,7 @@
 namespace lion {
 
 WioPipeline::WioPipeline(const LionConfig& config, PipelineSinks sinks)
-    : wio_(config.wio, config.imu), on_odometry_(std::move(sinks.on_odometry)) {}
+    : wio_(config.wio, config.imu, config.wheel), on_odometry_(std::move(sinks.on_odometry)) {}
 
 void WioPipeline::addImu(const ImuSample& imu) {
   if (const auto out = wio_.addImu(imu)) {

@@ -8,8 +8,8 @@
 namespace lion {
 namespace {
 
-OdometryConfig odometryConfig() {
-  OdometryConfig o;
+LidarAcceptanceConfig acceptanceConfig() {
+  LidarAcceptanceConfig o;
   o.min_inliers = 50;
   o.min_inlier_ratio = 0.3;
   o.max_guess_deviation_translation = 0.5;
@@ -27,7 +27,7 @@ GicpResult result(std::size_t inliers, const Pose& T) {
 }
 
 TEST(LidarAcceptance, RejectsTooFewInliersByCountAndByRatio) {
-  const LidarAcceptance a(odometryConfig());
+  const LidarAcceptance a(acceptanceConfig(), DegeneracyConfig{});
   const LidarCheck few = a.check(result(49, Pose::Identity()), Pose::Identity(), 100);
   EXPECT_FALSE(few.measurement);
   EXPECT_EQ(few.rejection, LidarRejection::kTooFewInliers);
@@ -41,7 +41,7 @@ TEST(LidarAcceptance, RejectsTooFewInliersByCountAndByRatio) {
 }
 
 TEST(LidarAcceptance, RejectsResultsFarFromTheGuess) {
-  const LidarAcceptance a(odometryConfig());
+  const LidarAcceptance a(acceptanceConfig(), DegeneracyConfig{});
   const Pose guess = makePose(Mat3::Identity(), Vec3(1.0, 0.0, 0.0));
   const LidarCheck far_t = a.check(result(100, makePose(Mat3::Identity(), Vec3(1.6, 0.0, 0.0))), guess, 100);
   EXPECT_EQ(far_t.rejection, LidarRejection::kFarFromGuess);
@@ -53,7 +53,7 @@ TEST(LidarAcceptance, RejectsResultsFarFromTheGuess) {
 }
 
 TEST(LidarAcceptance, RejectsANonFiniteHessian) {
-  const LidarAcceptance a(odometryConfig());
+  const LidarAcceptance a(acceptanceConfig(), DegeneracyConfig{});
   GicpResult r = result(100, Pose::Identity());
   r.H(2, 2) = std::numeric_limits<double>::quiet_NaN();
   const LidarCheck c = a.check(r, Pose::Identity(), 100);
@@ -62,7 +62,7 @@ TEST(LidarAcceptance, RejectsANonFiniteHessian) {
 }
 
 TEST(LidarAcceptance, AcceptedMeasurementIsTheResultWithTheSymmetrizedHessian) {
-  const LidarAcceptance a(odometryConfig());
+  const LidarAcceptance a(acceptanceConfig(), DegeneracyConfig{});
   const Pose T = makePose(expSO3(Vec3(0.01, 0.02, 0.03)), Vec3(0.1, 0.2, 0.3));
   const LidarCheck c = a.check(result(100, T), T, 100);
   ASSERT_TRUE(c.measurement);
@@ -76,11 +76,11 @@ TEST(LidarAcceptance, AcceptedMeasurementIsTheResultWithTheSymmetrizedHessian) {
 }
 
 TEST(LidarAcceptance, DegeneracyAwareRemovesAnUnobservedTranslation) {
-  OdometryConfig o = odometryConfig();
-  o.degeneracy_aware = true;
-  o.degeneracy_ratio = 10.0;
-  o.degenerate_weight = 0.0;
-  const LidarAcceptance a(o);
+  DegeneracyConfig d;
+  d.enabled = true;
+  d.ratio = 10.0;
+  d.weight = 0.0;
+  const LidarAcceptance a(acceptanceConfig(), d);
   GicpResult r = result(100, Pose::Identity());
   r.H = Mat6::Identity() * 100.0;
   r.H(3, 3) = 1.0;  // x translation 100 times weaker than y and z: degenerate

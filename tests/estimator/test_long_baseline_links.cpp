@@ -15,10 +15,10 @@ PreprocessedCloudPtr makeCloud(const std::vector<Vec3>& pts) {
   return std::make_shared<const PreprocessedCloud>(voxelGridDownsample(pts, 0.2).points, 10, 1e-3);
 }
 
-OdometryConfig linkConfig(int keyframes, int every) {
-  OdometryConfig o;
-  o.long_baseline_keyframes = keyframes;
-  o.long_baseline_every = every;
+LongBaselineConfig linkConfig(int keyframes, int every) {
+  LongBaselineConfig o;
+  o.keyframes = keyframes;
+  o.every = every;
   return o;
 }
 
@@ -26,7 +26,7 @@ struct Fixture {
   GicpConfig gicp_config;
   Gicp gicp{gicp_config};
   FixedLagSmoother smoother{SmootherConfig{}, ExtrinsicsConfig{}, Vec3(0.0, 0.0, -9.81)};
-  LidarAcceptance acceptance{OdometryConfig{}};
+  LidarAcceptance acceptance{LidarAcceptanceConfig{}, DegeneracyConfig{}};
   const std::vector<test::Rect> room = test::structuredRoom();
   PreprocessedCloudPtr target = makeCloud(test::samplePoints(room, 20000, 1, 0.002));
   /// The true pose of the current scan's lidar in the target's (identity at t_from).

@@ -19,7 +19,7 @@ ImuBuffer restingImu(double t0, double t1) {
 }
 
 TEST(StandstillDetector, RestingImuAndWheelsAreStandstill) {
-  const StandstillDetector d(OdometryConfig{}, 100.0);
+  const StandstillDetector d(ZeroVelocityConfig{}, 100.0);
   const ImuBuffer imu = restingImu(0.0, 0.2);
   std::deque<WheelSample> wheel = {{0.05, 0.0, 0.0, 0.01, 0.01}, {0.15, 0.005, 0.0, 0.01, 0.01}};
   EXPECT_TRUE(d.standstill(0.0, 0.1, Vec3::Zero(), imu, wheel));
@@ -27,14 +27,14 @@ TEST(StandstillDetector, RestingImuAndWheelsAreStandstill) {
 }
 
 TEST(StandstillDetector, EachConditionCanRefuse) {
-  OdometryConfig o;
+  ZeroVelocityConfig o;
   const StandstillDetector d(o, 100.0);
   const ImuBuffer imu = restingImu(0.0, 0.2);
   // The previous keyframe moving.
   EXPECT_FALSE(d.standstill(0.0, 0.1, Vec3(0.2, 0.0, 0.0), imu, {}));
   // Fewer than 3 IMU samples in the interval.
   EXPECT_FALSE(d.standstill(0.0, 0.015, Vec3::Zero(), imu, {}));
-  // A gyro spike (0.05 rad/s from the mean: above zupt_max_gyro_deviation 0.03).
+  // A gyro spike (0.05 rad/s from the mean: above zero_velocity.max_gyro_deviation 0.03).
   ImuBuffer turning = restingImu(0.0, 0.04);
   ImuSample spike = turning.back();
   spike.t = 0.05;
@@ -55,20 +55,20 @@ TEST(StandstillDetector, EachConditionCanRefuse) {
 }
 
 TEST(StandstillDetector, RequiredWheelsAndDisabled) {
-  OdometryConfig o;
-  o.zupt_require_wheels = true;
+  ZeroVelocityConfig o;
+  o.require_wheels = true;
   const ImuBuffer imu = restingImu(0.0, 0.2);
   const StandstillDetector need_wheels(o, 100.0);
   EXPECT_FALSE(need_wheels.standstill(0.0, 0.1, Vec3::Zero(), imu, {}));
   EXPECT_TRUE(need_wheels.standstill(0.0, 0.1, Vec3::Zero(), imu, {{0.05, 0.0, 0.0, 0.01, 0.01}}));
-  o.zero_velocity_update = false;
+  o.enabled = false;
   EXPECT_FALSE(StandstillDetector(o, 100.0).standstill(0.0, 0.1, Vec3::Zero(), imu, {{0.05, 0.0, 0.0, 0.01, 0.01}}));
 }
 
 TEST(StandstillDetector, ZeroMotionMeasurement) {
-  OdometryConfig o;
-  o.zupt_sigma_rotation = 2e-4;
-  o.zupt_sigma_translation = 0.002;
+  ZeroVelocityConfig o;
+  o.sigma_rotation = 2e-4;
+  o.sigma_translation = 0.002;
   const LidarMeasurement m = StandstillDetector(o, 100.0).zeroMotion();
   EXPECT_TRUE(m.T_Lprev_Lcurr.isApprox(Pose::Identity(), 0.0));
   Mat6 expected = Mat6::Zero();

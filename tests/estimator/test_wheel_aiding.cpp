@@ -10,12 +10,12 @@
 namespace lion {
 namespace {
 
-OdometryConfig gateConfig() {
-  OdometryConfig o;
-  o.wheel_factor = true;
-  o.wheel_window = 0.05;
-  o.wheel_gate_speed = 0.2;
-  o.wheel_gate_max_duration = 10.0;
+WheelFactorConfig gateConfig() {
+  WheelFactorConfig o;
+  o.enabled = true;
+  o.window = 0.05;
+  o.gate_speed = 0.2;
+  o.gate_max_duration = 10.0;
   return o;
 }
 
@@ -61,8 +61,8 @@ TEST(WheelAiding, SpeedOverMatchesBruteForceMean) {
       EXPECT_NEAR(*v, scale * sum / n, 1e-12);
     }
   }
-  OdometryConfig off = gateConfig();
-  off.wheel_factor = false;
+  WheelFactorConfig off = gateConfig();
+  off.enabled = false;
   EXPECT_FALSE(WheelAiding(off, Pose::Identity(), 1.0).speedOver(wheel, 0.0, t));
 }
 
@@ -90,7 +90,7 @@ TEST(WheelAiding, SlipGateOnAHandMadeSequence) {
   EXPECT_TRUE(aid.gateAccepts(0.1, 0.85, false));
   EXPECT_FALSE(aid.gateAccepts(0.1, 1.3, false));
   EXPECT_FALSE(aid.gateAccepts(0.1, 0.7, false));
-  // Not across an IMU gap, nor with a reference older than wheel_gate_max_duration.
+  // Not across an IMU gap, nor with a reference older than wheel_factor.gate_max_duration.
   EXPECT_TRUE(aid.gateAccepts(0.1, 1.3, true));
   EXPECT_TRUE(aid.gateAccepts(10.5, 1.3, false));
   // After a reset there is no reference.
@@ -98,8 +98,8 @@ TEST(WheelAiding, SlipGateOnAHandMadeSequence) {
   EXPECT_FALSE(aid.reference());
   EXPECT_TRUE(aid.gateAccepts(0.1, 1.3, false));
   // Gate 0: never.
-  OdometryConfig off = gateConfig();
-  off.wheel_gate_speed = 0.0;
+  WheelFactorConfig off = gateConfig();
+  off.gate_speed = 0.0;
   WheelAiding never(off, Pose::Identity(), 1.0);
   never.accepted(0.0, 1.0);
   EXPECT_TRUE(never.gateAccepts(0.1, 9.0, false));
@@ -142,8 +142,8 @@ TEST(WheelAiding, KeyframesAccumulateTheImuChangeSinceTheReference) {
 }
 
 TEST(WheelAiding, OnlyDegenerateKeyframesWhenConfigured) {
-  OdometryConfig o = gateConfig();
-  o.wheel_factor_only_degenerate = true;
+  WheelFactorConfig o = gateConfig();
+  o.only_degenerate = true;
   WheelAiding aid(o, Pose::Identity(), 1.0);
   const auto wheels = constantWheels(0.0, 0.2, 1.0);
   const WheelAid plain = aid.keyframe(0.1, wheels, movingForward(0.0, 1.0), movingForward(0.1, 1.0), false, false);

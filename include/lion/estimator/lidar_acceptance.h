@@ -1,14 +1,14 @@
 #pragma once
 /// When a GICP result becomes a lidar measurement for LION's smoother: enough inliers
-/// (odometry.min_inliers, min_inlier_ratio), close to the guess it started from
-/// (odometry.max_guess_deviation_*), a finite Hessian; the information is the symmetrized
-/// GICP Hessian, degeneracy-aware if configured (odometry.degeneracy_aware,
+/// (lidar_acceptance.min_inliers, min_inlier_ratio), close to the guess it started from
+/// (lidar_acceptance.max_guess_deviation_*), a finite Hessian; the information is the symmetrized
+/// GICP Hessian, degeneracy-aware if configured (degeneracy.enabled,
 /// lion/lidar/degeneracy.h). The smoother applies smoother.lidar_covariance_scale.
 #include <cstddef>
 #include <optional>
 
 #include "lion/backend/lidar_factor.h"
-#include "lion/config/odometry_config.h"
+#include "lion/config/lidar_factor_config.h"
 #include "lion/estimator/outputs.h"
 #include "lion/lidar/gicp.h"
 
@@ -26,8 +26,8 @@ struct LidarCheck {
 
 class LidarAcceptance {
  public:
-  /// Reads odometry.min_inlier_ratio, min_inliers, max_guess_deviation_*, degeneracy_*.
-  explicit LidarAcceptance(const OdometryConfig& odometry);
+  /// Reads lidar_acceptance.min_inlier_ratio, min_inliers, max_guess_deviation_*, degeneracy_*.
+  LidarAcceptance(const LidarAcceptanceConfig& acceptance, const DegeneracyConfig& degeneracy);
   /// Checks r (aligned from `guess`, `source_size` source points) in the order inliers,
   /// deviation from the guess, finite Hessian.
   LidarCheck check(const GicpResult& r, const Pose& guess, std::size_t source_size) const;

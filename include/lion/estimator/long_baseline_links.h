@@ -1,5 +1,5 @@
 #pragma once
-/// Long-baseline lidar links (odometry.long_baseline_keyframes, beyond the paper): every
+/// Long-baseline lidar links (long_baseline.keyframes, beyond the paper): every
 /// long_baseline_every-th keyframe is also aligned with the keyframe
 /// long_baseline_keyframes before it, if that one is still in the smoother window; the
 /// relative pose enters the smoother as a second lidar factor (LidarLink). Over the longer
@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "lion/backend/fixed_lag_smoother.h"
-#include "lion/config/odometry_config.h"
+#include "lion/config/lidar_factor_config.h"
 #include "lion/estimator/lidar_acceptance.h"
 #include "lion/lidar/gicp.h"
 #include "lion/lidar/preprocessed_cloud.h"
@@ -19,9 +19,9 @@ namespace lion {
 
 class LongBaselineLinks {
  public:
-  /// Reads odometry.long_baseline_keyframes and long_baseline_every; warns when the link
+  /// Reads long_baseline.keyframes and long_baseline_every; warns when the link
   /// reaches back beyond smoother_window [s] at lidar_rate [Hz] (then no link is ever made).
-  LongBaselineLinks(const OdometryConfig& odometry, double lidar_rate, double smoother_window);
+  LongBaselineLinks(const LongBaselineConfig& long_baseline, double lidar_rate, double smoother_window);
 
   /// Keeps the cloud of the keyframe at t (the newest max(1, long_baseline_keyframes)).
   void add(double t, PreprocessedCloudPtr cloud);

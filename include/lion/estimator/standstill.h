@@ -1,11 +1,11 @@
 #pragma once
-/// Standstill detection for the zero-velocity update (odometry.zero_velocity_update,
+/// Standstill detection for the zero-velocity update (zero_velocity.enabled,
 /// beyond the paper): a keyframe interval in which the robot stands still gets a
 /// zero-motion lidar measurement instead of GICP.
 #include <deque>
 
 #include "lion/backend/lidar_factor.h"
-#include "lion/config/odometry_config.h"
+#include "lion/config/motion_aiding_config.h"
 #include "lion/core/types.h"
 #include "lion/estimator/imu_buffer.h"
 
@@ -13,9 +13,9 @@ namespace lion {
 
 class StandstillDetector {
  public:
-  /// Reads odometry.zero_velocity_update and odometry.zupt_*; lidar_covariance_scale:
+  /// Reads the zero_velocity section; lidar_covariance_scale:
   /// smoother.lidar_covariance_scale, by which the smoother divides every lidar information.
-  StandstillDetector(const OdometryConfig& odometry, double lidar_covariance_scale);
+  StandstillDetector(const ZeroVelocityConfig& zero_velocity, double lidar_covariance_scale);
 
   /// True when enabled and the robot stood still over [a, b]: the previous keyframe's
   /// velocity v_W_prev below zupt_max_speed, at least 3 IMU samples in [a, b], each within

@@ -1,15 +1,15 @@
 #pragma once
-/// Wheel aiding of LION's keyframes (odometry.wheel_factor, beyond the paper): the wheel
-/// forward speed averaged over odometry.wheel_window around the keyframe time becomes a
+/// Wheel aiding of LION's keyframes (wheel_factor.enabled, beyond the paper): the wheel
+/// forward speed averaged over wheel_factor.window around the keyframe time becomes a
 /// wheel velocity factor (lion/backend/wheel_factor.h), unless the slip gate
-/// (odometry.wheel_gate_speed) finds that the wheel speed changed, since the last keyframe
+/// (wheel_factor.gate_speed) finds that the wheel speed changed, since the last keyframe
 /// with a wheel factor, by more than the gate beyond the forward-speed change the IMU
 /// integrated over the same keyframe intervals (wheels slipping).
 #include <deque>
 #include <optional>
 
 #include "lion/backend/wheel_factor.h"
-#include "lion/config/odometry_config.h"
+#include "lion/config/motion_aiding_config.h"
 #include "lion/core/types.h"
 #include "lion/imu/nav_state.h"
 
@@ -33,13 +33,13 @@ struct WheelAid {
 
 class WheelAiding {
  public:
-  /// Reads odometry.wheel_* ; T_B_wheel: the wheel frame in B; speed_scale multiplies the
+  /// Reads the wheel_factor section; T_B_wheel: the wheel frame in B; speed_scale multiplies the
   /// wheel forward speed (calibration).
-  WheelAiding(const OdometryConfig& odometry, const Pose& T_B_wheel, double speed_scale);
+  WheelAiding(const WheelFactorConfig& wheel_factor, const Pose& T_B_wheel, double speed_scale);
 
   /// The keyframe at t, predicted by the IMU from `previous` (the smoothed state of the
   /// previous keyframe): adds the IMU's forward-speed change to the gate's reference,
-  /// averages the wheels, and gates (odometry.wheel_factor_only_degenerate: only when
+  /// averages the wheels, and gates (wheel_factor.only_degenerate: only when
   /// `degenerate`). No gate test across an IMU gap (`imu_gap`).
   WheelAid keyframe(double t, const std::deque<WheelSample>& wheel, const NavState& previous,
                     const NavState& predicted, bool degenerate, bool imu_gap);
@@ -56,8 +56,8 @@ class WheelAiding {
   /// Forward speed of the wheel frame for a state [m/s].
   double forwardSpeed(const NavState& x) const;
   /// The slip gate: false when the wheel speed at t changed, since the reference, by more
-  /// than odometry.wheel_gate_speed beyond the IMU-integrated change. True without a
-  /// reference, with one older than odometry.wheel_gate_max_duration, or across an IMU gap.
+  /// than wheel_factor.gate_speed beyond the IMU-integrated change. True without a
+  /// reference, with one older than wheel_factor.gate_max_duration, or across an IMU gap.
   bool gateAccepts(double t, double v_wheel, bool imu_gap) const;
 
  private:
