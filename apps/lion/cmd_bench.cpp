@@ -8,6 +8,7 @@
 
 #include "bench_table1.h"
 #include "command.h"
+#include "lion/pipeline/pipeline.h"
 #include "lion/sim/scenario.h"
 #include "sim_method_run.h"
 
@@ -66,7 +67,7 @@ lion::cli::CommandRegistrar reg(60, [](CLI::App& app) {
   pipe->add_option("--scenario", p->scenario, "scenario name or YAML file");
   pipe->add_option("--duration", p->duration, "simulated seconds (0: the scenario's)")->check(CLI::NonNegativeNumber);
   pipe->add_option("--method", p->method, "lion | scan-to-scan | wio | hero")
-      ->check(CLI::IsMember({"lion", "scan-to-scan", "wio", "hero"}));
+      ->check(CLI::IsMember(lion::pipelineMethodNames()));
   pipe->add_option("--threads", p->threads, "TBB threads (1: the one-core figure)")->check(CLI::Range(1, 256));
   pipe->add_option("--seed", p->seed, "simulation seed");
   pipe->add_option("--out", p->out, "output directory (default bench-out/<scenario>-<method>)");
@@ -83,7 +84,7 @@ lion::cli::CommandRegistrar reg(60, [](CLI::App& app) {
   table->add_option("--jobs", t->jobs, "runs at a time (default: the number of cores)")->check(CLI::Range(1, 64));
   table->add_option("--seed", t->seed, "simulation seed");
   table->add_option("--methods", t->methods, "methods to run (default: wio scan-to-scan lion)")
-      ->check(CLI::IsMember({"lion", "scan-to-scan", "wio", "hero"}));
+      ->check(CLI::IsMember(lion::pipelineMethodNames()));
   table->add_option("--config", t->config_overlay, "YAML read over every run's calibration config")
       ->check(CLI::ExistingFile);
   table->callback([t] {

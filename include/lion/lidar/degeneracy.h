@@ -1,5 +1,5 @@
 #pragma once
-/// Degeneracy-aware lidar information (beyond the paper, issue 6 §5; in the spirit of
+/// Degeneracy-aware lidar information (beyond the paper; in the spirit of
 /// Zhang et al. 2016 and Hinduja et al. 2019). The information H of a GICP relative pose
 /// ([rot; trans], as the GICP Hessian) is examined in translation, with rotation
 /// eliminated (Schur complement S = H_tt - H_tr H_rr^-1 H_rt, so rotation-translation
