@@ -16,6 +16,5 @@ wheel:
     translation: [-0.3, -0.52, 0.0]
     rotation_xyzw: [-0.5, 0.5, 0.5, 0.5]
 wio:
-  max_imu_gap: 0.2                 # 30 Hz IMU
   max_imu_step: 0.034
   wheel_timeout: 0.5

@@ -37,10 +37,9 @@ WheelInertialOdometry::WheelInertialOdometry(const WioConfig& config, const ImuC
   WheelConfig wheel_config = wheel;
   validateConfig(wheel_config);
   ekf_.setHeadingLocked(!config_.velocity_updates_heading);
-  if (config_.max_imu_gap != WioConfig{}.max_imu_gap) {
-    spdlog::warn("wio: wio.max_imu_gap {:.3f} s is not used: IMU gaps follow the imu rule (longer than {:.3f} s at "
-                 "imu.rate {:.1f} Hz)",
-                 config_.max_imu_gap, imu_gap_.max_interval, imu_config_.rate);
+  if (config_.max_imu_step > imu_gap_.max_interval) {
+    throw ConfigError("wio.max_imu_step", "must not exceed the IMU gap threshold " + std::to_string(imu_gap_.max_interval) +
+                                              " s (max(0.05 s, 10 / imu.rate))");
   }
 }
 

@@ -11,6 +11,7 @@ const cfg::MovedKeys& movedConfigKeys() {
   static const cfg::MovedKeys table = {
       {"wio.T_B_wheel", "wheel.T_B_wheel"},
       {"wio.wheel_speed_scale", "wheel.speed_scale"},
+      {"wio.max_imu_gap", "imu.rate"},  // one IMU gap rule: longer than max(0.05 s, 10 / imu.rate)
       {"odometry.min_inlier_ratio", "lidar_acceptance.min_inlier_ratio"},
       {"odometry.min_inliers", "lidar_acceptance.min_inliers"},
       {"odometry.max_guess_deviation_translation", "lidar_acceptance.max_guess_deviation_translation"},

@@ -197,10 +197,19 @@ TEST(Wio, ConfigRoundTripAndValidation) {
   EXPECT_DOUBLE_EQ(wheel.T_B_wheel.toPose().translation().x(), 0.1);
   EXPECT_DOUBLE_EQ(wheel.speed_scale, 1.02);
   WioConfig bad;
-  EXPECT_THROW(cfg::readSection(YAML::Load("max_imu_step: 1.0"), bad), ConfigError);
   EXPECT_THROW(cfg::readSection(YAML::Load("nhc_sigma_vertical: -1"), bad), ConfigError);
-  bad.max_imu_step = 5.0;
-  EXPECT_THROW(WheelInertialOdometry(bad, ImuConfig{}, WheelConfig{}), ConfigError);
+  // A prediction step longer than the IMU gap threshold (max(0.05 s, 10 / imu.rate) = 0.05 s
+  // at 200 Hz) is refused, naming the key.
+  WioConfig long_step;
+  long_step.max_imu_step = 0.06;
+  try {
+    WheelInertialOdometry wio(long_step, ImuConfig{}, WheelConfig{});
+    ADD_FAILURE() << "max_imu_step above the gap threshold was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "wio.max_imu_step");
+  }
+  long_step.max_imu_step = 0.05;  // at the threshold: accepted
+  EXPECT_NO_THROW(WheelInertialOdometry(long_step, ImuConfig{}, WheelConfig{}));
   WheelConfig bad_wheel;
   bad_wheel.speed_scale = 3.0;
   EXPECT_THROW(WheelInertialOdometry(WioConfig{}, ImuConfig{}, bad_wheel), ConfigError);

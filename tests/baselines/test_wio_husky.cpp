@@ -54,7 +54,6 @@ BagRun runBag() {
   o.lidar_topic = "";
   o.require_all_topics = true;
   BagReader reader(kBag, o);
-  cfg.max_imu_gap = 0.2;      // 30 Hz IMU
   cfg.max_imu_step = 0.034;
   cfg.wheel_timeout = 0.5;
   WheelInertialOdometry wio(cfg, imu, wheel);

@@ -27,7 +27,6 @@ struct WioConfig : cfg::Section {
   bool wheel_yaw_rate_moving = false;
   double max_wheel_delay = 0.2;
   double wheel_timeout = 0.5;
-  double max_imu_gap = 0.25;
   double max_imu_step = 0.02;
   double wheel_gate_chi2 = 0.0;
 
@@ -56,14 +55,10 @@ struct WioConfig : cfg::Section {
       "also while moving (skid-steer yaw slip then drags the heading)");
     v("max_wheel_delay", max_wheel_delay, cfg::nonNegative(), "a wheel sample older than the filter time by more is dropped [s]");
     v("wheel_timeout", wheel_timeout, cfg::positive(), "without wheel data for this long the health is WARN [s]");
-    v("max_imu_gap", max_imu_gap, cfg::positive(), "an IMU interval longer than this is a gap (logged, health WARN) [s]");
-    v("max_imu_step", max_imu_step, cfg::positive(), "the prediction runs in steps of at most this [s]");
+    v("max_imu_step", max_imu_step, cfg::positive(),
+      "the prediction runs in steps of at most this; not above the IMU gap threshold max(0.05 s, 10 / imu.rate) [s]");
     v("wheel_gate_chi2", wheel_gate_chi2, cfg::nonNegative(),
       "Mahalanobis gate on the wheel speed innovation (chi-square, 1 dof); 0: off");
-  }
-  std::string validate() const {
-    if (max_imu_step > max_imu_gap) return "max_imu_step must not exceed max_imu_gap";
-    return "";
   }
 };
 
