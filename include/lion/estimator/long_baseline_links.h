@@ -1,7 +1,7 @@
 #pragma once
 /// Long-baseline lidar links (long_baseline.keyframes, beyond the paper): every
-/// long_baseline_every-th keyframe is also aligned with the keyframe
-/// long_baseline_keyframes before it, if that one is still in the smoother window; the
+/// long_baseline.every-th keyframe is also aligned with the keyframe
+/// long_baseline.keyframes before it, if that one is still in the smoother window; the
 /// relative pose enters the smoother as a second lidar factor (LidarLink). Over the longer
 /// baseline the extrinsic lever arm is better observed.
 #include <cstddef>
@@ -19,11 +19,11 @@ namespace lion {
 
 class LongBaselineLinks {
  public:
-  /// Reads long_baseline.keyframes and long_baseline_every; warns when the link
+  /// Reads long_baseline.keyframes and long_baseline.every; warns when the link
   /// reaches back beyond smoother_window [s] at lidar_rate [Hz] (then no link is ever made).
   LongBaselineLinks(const LongBaselineConfig& long_baseline, double lidar_rate, double smoother_window);
 
-  /// Keeps the cloud of the keyframe at t (the newest max(1, long_baseline_keyframes)).
+  /// Keeps the cloud of the keyframe at t (the newest max(1, long_baseline.keyframes)).
   void add(double t, PreprocessedCloudPtr cloud);
   /// Forgets the clouds (the smoother window restarted).
   void clear() { clouds_.clear(); }
@@ -34,7 +34,7 @@ class LongBaselineLinks {
     bool rejected = false;          ///< GICP was run and its result failed `acceptance`
   };
   /// The link for keyframe number `keyframe_number` (counting from 1) with cloud `cloud`:
-  /// GICP against the cloud long_baseline_keyframes keyframes back, from the guess through
+  /// GICP against the cloud long_baseline.keyframes keyframes back, from the guess through
   /// that keyframe's smoothed pose in `smoother`, the previous keyframe's T_W_Bprev and
   /// T_Lprev_Lcurr (lidar frame through T_B_L).
   Result link(const PreprocessedCloud& cloud, const Pose& T_Lprev_Lcurr, std::size_t keyframe_number,

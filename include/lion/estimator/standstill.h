@@ -18,14 +18,14 @@ class StandstillDetector {
   StandstillDetector(const ZeroVelocityConfig& zero_velocity, double lidar_covariance_scale);
 
   /// True when enabled and the robot stood still over [a, b]: the previous keyframe's
-  /// velocity v_W_prev below zupt_max_speed, at least 3 IMU samples in [a, b], each within
-  /// zupt_max_gyro_deviation / zupt_max_accel_deviation of their mean, and every wheel
-  /// sample in [a - 0.05, b + 0.05] below zupt_max_wheel_speed and zupt_max_wheel_yaw_rate
-  /// (none there: standstill unless zupt_require_wheels).
+  /// velocity v_W_prev below zero_velocity.max_speed, at least 3 IMU samples in [a, b], each within
+  /// max_gyro_deviation / max_accel_deviation of their mean, and every wheel
+  /// sample in [a - 0.05, b + 0.05] below max_wheel_speed and max_wheel_yaw_rate
+  /// (none there: standstill unless require_wheels).
   bool standstill(double a, double b, const Vec3& v_W_prev, const ImuBuffer& imu,
                   const std::deque<WheelSample>& wheel) const;
   /// The zero-motion lidar measurement: identity relative pose, information
-  /// 1 / zupt_sigma_*^2, pre-multiplied by lidar_covariance_scale.
+  /// 1 / zero_velocity.sigma_*^2, pre-multiplied by lidar_covariance_scale.
   LidarMeasurement zeroMotion() const;
 
  private:
