@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "lion/config/lion_config.h"
+#include "lion/config/yaml_io.h"
 
 namespace lion {
 namespace {
@@ -20,19 +21,7 @@ std::string number(double x) {
 template <class T>
 std::string yamlValue(const T& value) {
   YAML::Emitter e;
-  if constexpr (cfg::kIsEnum<T>) {
-    e << cfg::enumName(value);
-  } else if constexpr (cfg::kIsEnumList<T>) {
-    std::vector<std::string> names;
-    for (const auto& x : value) names.push_back(cfg::enumName(x));
-    e << YAML::Flow << names;
-  } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
-    e << YAML::Flow << value;
-  } else if constexpr (std::is_same_v<T, double>) {
-    e << YAML::Precision(10) << value;
-  } else {
-    e << value;
-  }
+  cfg::emitValue(e, value);
   return e.c_str();
 }
 

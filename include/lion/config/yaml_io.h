@@ -84,6 +84,25 @@ class YamlReader {
   std::set<std::string> known_;
 };
 
+/// Writes one field's value as the config dump does: enums by name, lists in flow style,
+/// doubles with 10 significant digits.
+template <class T>
+void emitValue(YAML::Emitter& out, const T& value) {
+  if constexpr (kIsEnum<T>) {
+    out << enumName(value);
+  } else if constexpr (kIsEnumList<T>) {
+    std::vector<std::string> names;
+    for (const auto& e : value) names.push_back(enumName(e));
+    out << YAML::Flow << names;
+  } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+    out << YAML::Flow << value;
+  } else if constexpr (std::is_same_v<T, double>) {
+    out << YAML::Precision(10) << value;
+  } else {
+    out << value;
+  }
+}
+
 /// Writes a section's fields into a YAML emitter (block style, nested sections as maps),
 /// with each field's description as a trailing comment when `comments` is set.
 class YamlWriter {
@@ -99,18 +118,8 @@ class YamlWriter {
       value.visit(*this);
       out_ << YAML::EndMap;
       return;
-    } else if constexpr (kIsEnum<T>) {
-      out_ << enumName(value);
-    } else if constexpr (kIsEnumList<T>) {
-      std::vector<std::string> names;
-      for (const auto& e : value) names.push_back(enumName(e));
-      out_ << YAML::Flow << names;
-    } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
-      out_ << YAML::Flow << value;
-    } else if constexpr (std::is_same_v<T, double>) {
-      out_ << YAML::Precision(10) << value;
     } else {
-      out_ << value;
+      emitValue(out_, value);
     }
     comment(doc);
   }
