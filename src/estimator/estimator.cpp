@@ -2,28 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include <stdexcept>
-
 #include "estimator_impl.h"
 #include "lion/imu/imu_limits.h"
 #include "lion/imu/imu_noise_config.h"
 
 namespace lion {
-
-const char* toString(EstimatorMethod m) {
-  switch (m) {
-    case EstimatorMethod::kLion: return "lion";
-    case EstimatorMethod::kScanToScan: return "scan-to-scan";
-  }
-  return "?";
-}
-
-EstimatorMethod parseEstimatorMethod(const std::string& name) {
-  if (name == "lion") return EstimatorMethod::kLion;
-  if (name == "scan-to-scan") return EstimatorMethod::kScanToScan;
-  throw std::invalid_argument("unknown estimator method '" + name + "' (lion | scan-to-scan)");
-}
-
 namespace {
 LionConfig validated(LionConfig c) {
   validateConfig(c);

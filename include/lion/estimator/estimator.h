@@ -16,9 +16,6 @@ enum class EstimatorMethod : std::uint8_t {
   kLion,        ///< GICP + IMU pre-integration in the fixed-lag smoother (the paper's LION)
   kScanToScan,  ///< the GICP chain alone (the paper's Scan-To-Scan); IMU only for the guess
 };
-const char* toString(EstimatorMethod m);
-/// "lion" | "scan-to-scan"; throws std::invalid_argument otherwise.
-EstimatorMethod parseEstimatorMethod(const std::string& name);
 
 /// Totals over a run.
 struct EstimatorSummary {
