@@ -27,7 +27,7 @@ RunWriter::RunWriter(const std::string& dir, PipelineMethod method) : dir_(dir),
   keyframes_ = open("keyframes.tum", "# t tx ty tz qx qy qz qw  (smoothed keyframes, IMU body B in W)");
   observability_ = open("observability.csv",
                         "t,kappa,lambda_min,lambda_mid,lambda_max,"
-                        "e_min_x,e_min_y,e_min_z,e_mid_x,e_mid_y,e_mid_z,e_max_x,e_max_y,e_max_z,kappa_schur,degenerate");
+                        "e_min_x,e_min_y,e_min_z,e_mid_x,e_mid_y,e_mid_z,e_max_x,e_max_y,e_max_z,kappa_schur,degenerate,kappa_scan,kappa_map");
   extrinsics_ = open("extrinsics.csv", "t,tx,ty,tz,qx,qy,qz,qw,sigma_rx,sigma_ry,sigma_rz,sigma_tx,sigma_ty,sigma_tz");
   states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used,standstill");
   health_ = open("health.csv",
@@ -67,9 +67,9 @@ void RunWriter::keyframe(const KeyframeOutput& k) {
 void RunWriter::observability(const ObservabilityOutput& o) {
   char buf[512];
   const auto& e = o.eigenvectors;
-  std::snprintf(buf, sizeof(buf), "%.9f,%.6g,%.6g,%.6g,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%d", o.t,
+  std::snprintf(buf, sizeof(buf), "%.9f,%.6g,%.6g,%.6g,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%d,%.6g,%.6g", o.t,
                 o.kappa, o.eigenvalues[0], o.eigenvalues[1], o.eigenvalues[2], e(0, 0), e(1, 0), e(2, 0), e(0, 1),
-                e(1, 1), e(2, 1), e(0, 2), e(1, 2), e(2, 2), o.kappa_schur, o.degenerate ? 1 : 0);
+                e(1, 1), e(2, 1), e(0, 2), e(1, 2), e(2, 2), o.kappa_schur, o.degenerate ? 1 : 0, o.kappa_scan, o.kappa_map);
   observability_ << buf << '\n';
 }
 

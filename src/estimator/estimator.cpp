@@ -40,6 +40,9 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       propagator(propagatorOptions(c)) {
   imu_noise = imuNoiseFromConfig(c.imu);
   if (m == EstimatorMethod::kScanToScan) scan_to_scan = std::make_unique<ScanToScanOdometry>(config);
+  if (m == EstimatorMethod::kLion && config.frontend.registration == FrontendRegistration::kScanToMap) {
+    local_map = std::make_unique<LocalMap>(config.local_map);
+  }
   health.state = HealthState::kInitializing;
   health.event = HealthEvent::kWaitingForImu;
   health.reason = healthReason(health.event);
@@ -120,6 +123,7 @@ EstimatorSummary Estimator::summary() const {
   s.moving_start = impl_->moving_start;
   s.T_B_L = impl_->T_B_L;
   s.T_B_L_sigma = impl_->T_B_L_sigma;
+  if (impl_->local_map) s.map_points = impl_->local_map->size();
   s.extrinsic_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_online;
   return s;
 }

@@ -21,6 +21,7 @@
 #include "lion/estimator/wheel_aiding.h"
 #include "lion/imu/imu_propagator.h"
 #include "lion/lidar/gicp.h"
+#include "lion/lidar/local_map.h"
 #include "lion/lidar/preprocess.h"
 #include "scan_to_scan.h"
 
@@ -44,6 +45,8 @@ struct ScanFrame {
   bool have_scan = false;                 ///< cloud has points
   bool have_prev = false;                 ///< the previous keyframe's cloud has points
   Pose guess = Pose::Identity();          ///< T_Lprev_Lcurr from the IMU
+  bool map_matched = false;               ///< scan-to-map: GICP against the local map ran
+  Pose T_W_L_map = Pose::Identity();      ///< scan-to-map: its result
   // lidar measurement, observability
   bool standstill = false;                ///< zero-velocity update instead of GICP
   LidarCheck lidar;                       ///< the lidar measurement or why there is none
@@ -90,7 +93,8 @@ struct Estimator::Impl {
   StandstillDetector standstill;
   WheelAiding wheel_aiding;
   LongBaselineLinks long_baseline;
-  PreprocessedCloudPtr prev_cloud;       ///< target of the next alignment
+  PreprocessedCloudPtr prev_cloud;       ///< target of the next alignment (scan-to-scan front-end)
+  std::unique_ptr<LocalMap> local_map;   ///< target of the next alignment (scan-to-map front-end)
   double prev_kf_time = 0.0;
   bool have_keyframe = false;
   KeyframeEstimate last_kf;              ///< latest smoothed keyframe
@@ -127,6 +131,10 @@ struct Estimator::Impl {
   bool smooth(ScanFrame& f);
   void keepForNextScan(const ScanFrame& f);
   void reportHealth(const ScanFrame& f);
+  /// Scan-to-map: adds the keyframe cloud at its smoothed pose (after restarting the map
+  /// when the lidar has been lost for lidar_acceptance.max_consecutive_failures scans).
+  void updateLocalMap(const ScanFrame& f);
+  void addToLocalMap(double t, const PreprocessedCloud& cloud, const Pose& T_W_L);
   void emitKeyframe(const ScanFrame& f);
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).

@@ -27,6 +27,23 @@ void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, O
   obs.eigenvectors = o.eigenvectors;
   obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
   obs.degenerate = o.degenerate;
+  obs.kappa_scan = o.kappa;
+}
+
+/// Scan-to-map: the front-end's observability from the map correspondences at the match;
+/// the scan's own kappa stays in kappa_scan.
+void fillMapObservability(const PreprocessedCloud& cloud, const LocalMap& map, const Gicp& gicp, const Pose& T_W_L,
+                          ObservabilityConfig oc, ObservabilityOutput& obs) {
+  const std::vector<GicpCorrespondence> matches = gicp.correspondences(map, cloud, T_W_L);
+  const ObservabilityResult o = computeMapObservability(cloud, map, matches, T_W_L, oc);
+  oc.metric = (oc.metric == ObservabilityMetric::kPaper) ? ObservabilityMetric::kSchur : ObservabilityMetric::kPaper;
+  const ObservabilityResult o2 = observabilityFromInformation(o.A, o.num_points, oc);
+  obs.kappa = o.kappa;
+  obs.eigenvalues = o.eigenvalues;
+  obs.eigenvectors = o.eigenvectors;
+  obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
+  obs.degenerate = o.degenerate;
+  obs.kappa_map = o.kappa;
 }
 
 bool hasPoints(const PreprocessedCloudPtr& c) { return c && !c->empty(); }
@@ -79,6 +96,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool afte
   if (smooth(f) && f.wheel.velocity) wheel_aiding.accepted(t_end, *f.wheel.speed);
   keepForNextScan(f);
   reportHealth(f);
+  updateLocalMap(f);
   emitKeyframe(f);
 }
 
@@ -92,6 +110,7 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
   PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
   startWindow(x0, init.bias);
   prev_cloud = pp.cloud;
+  if (local_map && hasPoints(pp.cloud)) addToLocalMap(t_end, *pp.cloud, x0.T_W_B * T_B_L);
   if (hasPoints(pp.cloud)) long_baseline.add(t_end, pp.cloud);
   prev_kf_time = t_end;
   have_keyframe = true;
@@ -129,7 +148,7 @@ void Estimator::Impl::preprocess(ScanFrame& f) const {
   f.cloud = preprocessScan(*f.scan, config.preprocess, range, motionFromTrack(f.track, f.t_end, T_B_L), grid_shift).cloud;
   f.guess = (last_kf.state.T_W_B * T_B_L).inverse() * (f.predicted.T_W_B * T_B_L);
   f.have_scan = hasPoints(f.cloud);
-  f.have_prev = hasPoints(prev_cloud);
+  f.have_prev = local_map ? !local_map->empty() : hasPoints(prev_cloud);
 }
 
 /// The zero-velocity update when standing still, else GICP against the previous scan
@@ -145,6 +164,16 @@ void Estimator::Impl::measureLidar(ScanFrame& f) {
     // the far-end stop).
     f.lidar.measurement = standstill.zeroMotion();
     ++summary.scans_standstill;
+  } else if (f.have_scan && f.have_prev && local_map) {
+    // Scan-to-map: T_W_Lcurr from the map, then relative to the previous keyframe's current
+    // estimate (GICP's H is on the right perturbation of the scan pose, the same for both).
+    const Pose T_W_Lprev = last_kf.state.T_W_B * T_B_L;
+    GicpResult r = gicp.align(*local_map, *f.cloud, T_W_Lprev * f.guess);
+    f.map_matched = true;
+    f.T_W_L_map = r.T_target_source;
+    r.T_target_source = T_W_Lprev.inverse() * r.T_target_source;
+    f.lidar = lidar_acceptance.check(r, f.guess, f.cloud->size());
+    if (f.lidar.degenerate_removed) ++summary.scans_degenerate;
   } else if (f.have_scan && f.have_prev) {
     const GicpResult r = gicp.align(*prev_cloud, *f.cloud, f.guess);
     f.lidar = lidar_acceptance.check(r, f.guess, f.cloud->size());
@@ -158,6 +187,7 @@ void Estimator::Impl::measureLidar(ScanFrame& f) {
 void Estimator::Impl::observe(ScanFrame& f) const {
   f.obs.t = f.t_end;
   if (f.have_scan && (f.standstill || f.have_prev)) fillObservability(*f.cloud, config.observability, f.obs);
+  if (f.map_matched) fillMapObservability(*f.cloud, *local_map, gicp, f.T_W_L_map, config.observability, f.obs);
   f.frontend_ms = msSince(f.t_start);
 }
 
@@ -255,6 +285,30 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
   if (callbacks.on_health) callbacks.on_health(health);
 }
 
+void Estimator::Impl::updateLocalMap(const ScanFrame& f) {
+  if (!local_map || !f.have_scan) return;
+  const auto max_failures = static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures);
+  if (consecutive_lidar_failures >= max_failures && !local_map->empty()) {
+    spdlog::warn("t={:.3f}: {} scans in a row did not match the local map: the map restarts from this scan", f.t_end,
+                 consecutive_lidar_failures);
+    local_map->clear();
+    ++summary.map_resets;
+  }
+  addToLocalMap(f.t_end, *f.cloud, last_kf.state.T_W_B * T_B_L);
+}
+
+void Estimator::Impl::addToLocalMap(double t, const PreprocessedCloud& cloud, const Pose& T_W_L) {
+  local_map->insert(cloud, T_W_L);
+  summary.map_peak_bytes = std::max(summary.map_peak_bytes, local_map->memoryBytes());
+  if (callbacks.on_map_cloud) {
+    MapCloudOutput out;
+    out.t = t;
+    out.points_W.reserve(cloud.size());
+    for (const Vec3& p : cloud.points()) out.points_W.push_back(T_W_L * p);
+    callbacks.on_map_cloud(out);
+  }
+}
+
 void Estimator::Impl::emitKeyframe(const ScanFrame& f) {
   if (callbacks.on_observability) callbacks.on_observability(f.obs);
   if (callbacks.on_keyframe) {
@@ -267,6 +321,10 @@ void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias) {
   smoother->initialize(x, bias);
   wheel_aiding.reset();
   long_baseline.clear();
+  if (local_map && !local_map->empty()) {  // a restarted window is not tied to the old map
+    local_map->clear();
+    ++summary.map_resets;
+  }
   last_kf = smoother->latest();
 }
 

@@ -101,6 +101,7 @@ bool ScanToScanOdometry::extendChain(const PreprocessedCloud& cloud, const Pose&
   obs.eigenvalues = o.eigenvalues;
   obs.eigenvectors = o.eigenvectors;
   obs.degenerate = o.degenerate;
+  obs.kappa_scan = o.kappa;
   return used;
 }
 

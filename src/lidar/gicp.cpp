@@ -61,6 +61,17 @@ inline bool inverseSym3(const Mat3& C, Mat3* M) {
   return true;
 }
 
+/// A preprocessed cloud as a GICP target (the interface LocalMap has).
+struct CloudTarget {
+  const PreprocessedCloud& cloud;
+  std::size_t size() const { return cloud.size(); }
+  bool nearest(const Vec3& q, double max_sq_dist, std::size_t* j, double* d2) const {
+    return cloud.tree().nearest(q, max_sq_dist, j, d2);
+  }
+  const Vec3& point(std::size_t j) const { return cloud.points()[j]; }
+  const Mat3& covariance(std::size_t j) const { return cloud.covariances()[j]; }
+};
+
 }  // namespace
 
 struct Gicp::Arena {
@@ -75,8 +86,8 @@ Gicp::Gicp(const GicpConfig& config) : config_(config) {
 
 Gicp::~Gicp() = default;
 
-GicpLinearization Gicp::linearize(const PreprocessedCloud& target, const PreprocessedCloud& source,
-                                  const Pose& T) const {
+template <class Target>
+GicpLinearization Gicp::linearizeAgainst(const Target& target, const PreprocessedCloud& source, const Pose& T) const {
   const std::size_t n = source.size();
   const std::size_t num_chunks = (n + kChunk - 1) / kChunk;
   std::vector<Partial> partial(num_chunks);
@@ -85,9 +96,6 @@ GicpLinearization Gicp::linearize(const PreprocessedCloud& target, const Preproc
   const double max_d2 = config_.max_correspondence_distance * config_.max_correspondence_distance;
   const auto& sp = source.points();
   const auto& sc = source.covariances();
-  const auto& tp = target.points();
-  const auto& tc = target.covariances();
-  const KdTree& tree = target.tree();
   const RobustKernel kernel = config_.robust_kernel;
   const double width = config_.robust_kernel_width;
 
@@ -99,11 +107,11 @@ GicpLinearization Gicp::linearize(const PreprocessedCloud& target, const Preproc
       const Vec3 q = R * p + t;
       std::size_t j = 0;
       double d2 = 0.0;
-      if (!tree.nearest(q, max_d2, &j, &d2)) continue;
-      const Mat3 C = tc[j] + R * sc[i] * R.transpose();
+      if (!target.nearest(q, max_d2, &j, &d2)) continue;
+      const Mat3 C = target.covariance(j) + R * sc[i] * R.transpose();
       Mat3 M;
       if (!inverseSym3(C, &M)) continue;
-      const Vec3 r = q - tp[j];
+      const Vec3 r = q - target.point(j);
       const Vec3 Mr = M * r;
       const double e = r.dot(Mr);
       double cost = 0.0, w = 1.0;
@@ -146,8 +154,8 @@ GicpLinearization Gicp::linearize(const PreprocessedCloud& target, const Preproc
   return out;
 }
 
-GicpResult Gicp::align(const PreprocessedCloud& target, const PreprocessedCloud& source,
-                       const Pose& T_target_source_guess) const {
+template <class Target>
+GicpResult Gicp::alignTo(const Target& target, const PreprocessedCloud& source, const Pose& T_target_source_guess) const {
   GicpResult res;
   res.T_target_source = T_target_source_guess;
   if (target.size() < kMinInliers || source.size() < kMinInliers) {
@@ -156,7 +164,7 @@ GicpResult Gicp::align(const PreprocessedCloud& target, const PreprocessedCloud&
   }
   Pose T = T_target_source_guess;
   for (int it = 0; it < config_.max_iterations; ++it) {
-    const GicpLinearization lin = linearize(target, source, T);
+    const GicpLinearization lin = linearizeAgainst(target, source, T);
     res.H = lin.H;
     res.b = lin.b;
     res.error = lin.error;
@@ -185,6 +193,37 @@ GicpResult Gicp::align(const PreprocessedCloud& target, const PreprocessedCloud&
   }
   res.T_target_source = T;
   return res;
+}
+
+GicpLinearization Gicp::linearize(const PreprocessedCloud& target, const PreprocessedCloud& source,
+                                  const Pose& T_target_source) const {
+  return linearizeAgainst(CloudTarget{target}, source, T_target_source);
+}
+
+GicpLinearization Gicp::linearize(const LocalMap& target, const PreprocessedCloud& source, const Pose& T_W_source) const {
+  return linearizeAgainst(target, source, T_W_source);
+}
+
+GicpResult Gicp::align(const PreprocessedCloud& target, const PreprocessedCloud& source,
+                       const Pose& T_target_source_guess) const {
+  return alignTo(CloudTarget{target}, source, T_target_source_guess);
+}
+
+GicpResult Gicp::align(const LocalMap& target, const PreprocessedCloud& source, const Pose& T_W_source_guess) const {
+  return alignTo(target, source, T_W_source_guess);
+}
+
+std::vector<GicpCorrespondence> Gicp::correspondences(const LocalMap& target, const PreprocessedCloud& source,
+                                                      const Pose& T_W_source) const {
+  std::vector<GicpCorrespondence> out;
+  const double max_d2 = config_.max_correspondence_distance * config_.max_correspondence_distance;
+  const auto& sp = source.points();
+  for (std::size_t i = 0; i < sp.size(); ++i) {
+    std::size_t j = 0;
+    double d2 = 0.0;
+    if (target.nearest(T_W_source * sp[i], max_d2, &j, &d2)) out.push_back({i, j});
+  }
+  return out;
 }
 
 }  // namespace lion

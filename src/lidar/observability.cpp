@@ -63,4 +63,18 @@ ObservabilityResult computeObservability(const PreprocessedCloud& cloud, const O
   return computeObservability(cloud.points(), cloud.normals(), config);
 }
 
+ObservabilityResult computeMapObservability(const PreprocessedCloud& scan_L, const LocalMap& map,
+                                            const std::vector<GicpCorrespondence>& matches, const Pose& T_W_L,
+                                            const ObservabilityConfig& config) {
+  std::vector<Vec3> points, normals;
+  points.reserve(matches.size());
+  normals.reserve(matches.size());
+  const Mat3 R_L_W = T_W_L.linear().transpose();
+  for (const GicpCorrespondence& m : matches) {
+    points.push_back(scan_L.points()[m.source]);
+    normals.push_back(R_L_W * map.normal(m.target));
+  }
+  return computeObservability(points, normals, config);
+}
+
 }  // namespace lion

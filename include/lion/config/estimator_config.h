@@ -40,7 +40,46 @@ struct PreprocessConfig : cfg::Section {
   }
 };
 
-/// Scan-to-scan registration (generalized ICP).
+/// What the LION estimator registers each scan against: the previous keyframe's scan (the
+/// paper's front-end) or the local map of recent keyframes (lion/lidar/local_map.h).
+enum class FrontendRegistration { kScanToScan, kScanToMap };
+constexpr std::array<const char*, 2> enumNames(FrontendRegistration) { return {"scan-to-scan", "scan-to-map"}; }
+
+/// The LION estimator's lidar front-end.
+struct FrontendConfig : cfg::Section {
+  FrontendRegistration registration = FrontendRegistration::kScanToScan;
+
+  template <class V>
+  void visit(V& v) {
+    v("registration", registration, cfg::any(),
+      "scan-to-scan: GICP against the previous keyframe (the paper); scan-to-map: GICP against the local map "
+      "(local_map), the result enters the smoother as a factor from the previous keyframe");
+  }
+};
+
+/// The local map of the scan-to-map front-end: the deskewed keyframe points in W with their
+/// GICP covariances, in a voxel hash (lion/lidar/local_map.h).
+struct LocalMapConfig : cfg::Section {
+  double voxel_size = 1.0;
+  int max_points_per_voxel = 20;
+  double min_point_distance = 0.2;
+  double radius = 60.0;
+  int max_points = 200000;
+
+  template <class V>
+  void visit(V& v) {
+    v("voxel_size", voxel_size, cfg::range(0.05, 20.0), "edge of a map voxel (the hash cell) [m]");
+    v("max_points_per_voxel", max_points_per_voxel, cfg::range(1, 20), "points a voxel keeps at most (the first ones)");
+    v("min_point_distance", min_point_distance, cfg::range(0.0, 20.0),
+      "a new point closer than this to a point of its voxel is not added [m]");
+    v("radius", radius, cfg::range(1.0, 10000.0),
+      "voxels farther than this from the latest keyframe's lidar position are removed [m]");
+    v("max_points", max_points, cfg::range(100, 100000000),
+      "point budget: beyond it the voxels farthest from the lidar are removed");
+  }
+};
+
+/// Scan registration (generalized ICP), against the previous scan or the local map.
 struct GicpConfig : cfg::Section {
   double max_correspondence_distance = 1.0;
   int max_iterations = 30;

@@ -19,6 +19,8 @@ struct LionConfig : cfg::Section {
   WheelConfig wheel;
   ExtrinsicsConfig extrinsics;
   PreprocessConfig preprocess;
+  FrontendConfig frontend;
+  LocalMapConfig local_map;
   GicpConfig gicp;
   LidarAcceptanceConfig lidar_acceptance;
   DegeneracyConfig degeneracy;
@@ -38,7 +40,9 @@ struct LionConfig : cfg::Section {
     v("wheel", wheel, {}, "wheel odometry topic, noise, speed scale and frame");
     v("extrinsics", extrinsics, {}, "lidar-IMU extrinsic T_B_L and its online estimation");
     v("preprocess", preprocess, {}, "scan deskew, voxel grid and point covariances");
-    v("gicp", gicp, {}, "scan-to-scan registration (generalized ICP)");
+    v("frontend", frontend, {}, "what each scan is registered against: the previous scan or the local map");
+    v("local_map", local_map, {}, "the local map of the scan-to-map front-end");
+    v("gicp", gicp, {}, "scan registration (generalized ICP)");
     v("lidar_acceptance", lidar_acceptance, {}, "when a GICP result becomes a lidar factor");
     v("degeneracy", degeneracy, {}, "degeneracy-aware lidar factor");
     v("long_baseline", long_baseline, {}, "long-baseline lidar links to an older keyframe");

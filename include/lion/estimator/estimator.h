@@ -30,6 +30,9 @@ struct EstimatorSummary {
   std::size_t long_baseline_rejected = 0; ///< ... whose GICP failed the checks of the scan-to-scan factor (or the smoother ignored)
   std::size_t wheel_factors_gated = 0;  ///< wheel factors skipped: wheels disagree with the IMU (wheel_factor.gate_speed)
   std::size_t odometry_outputs = 0;
+  std::size_t map_points = 0;        ///< scan-to-map: points in the local map at the end
+  std::size_t map_peak_bytes = 0;    ///< scan-to-map: the local map's largest storage
+  std::size_t map_resets = 0;        ///< scan-to-map: the map restarted (lidar lost, smoother restart)
   double mean_frontend_ms = 0.0;
   double mean_backend_ms = 0.0;
   HealthState final_state = HealthState::kInitializing;

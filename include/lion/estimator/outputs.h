@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "lion/core/types.h"
 #include "lion/imu/nav_state.h"
@@ -26,14 +27,27 @@ struct KeyframeOutput {
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
+/// A keyframe's deskewed, downsampled cloud as added to the local map (scan-to-map).
+struct MapCloudOutput {
+  double t = 0.0;
+  std::vector<Vec3> points_W;           ///< at the keyframe's smoothed pose when added [m]
+};
+
 /// Observability of one scan (paper: kappa(A_tt)).
 struct ObservabilityOutput {
   double t = 0.0;
-  double kappa = 0.0;                   ///< condition number of the selected A_tt variant
+  /// Condition number of the selected A_tt variant, of the front-end's match: the scan's
+  /// own points and normals (scan-to-scan) or its correspondences with the local map
+  /// (scan-to-map). The degeneracy flag, the wheel factor's only_degenerate and HeRO use it.
+  double kappa = 0.0;
   Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();   ///< ascending
   Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Identity();  ///< columns, in the lidar frame
   double kappa_schur = 0.0;             ///< the Schur-complement variant, for comparison
   bool degenerate = false;              ///< kappa above the configured threshold
+  /// The selected variant from the scan alone (the paper's kappa; equals kappa with scan-to-scan).
+  double kappa_scan = 0.0;
+  /// The selected variant from the scan-to-map correspondences; NaN without a map match.
+  double kappa_map = std::numeric_limits<double>::quiet_NaN();
   bool wheel_aided = false;             ///< the keyframe got a wheel factor (wheel_factor.enabled)
   bool wheel_slip = false;              ///< its wheel factor was skipped: wheels slipping (wheel_factor.gate_speed)
 };
@@ -103,6 +117,8 @@ struct EstimatorCallbacks {
   std::function<void(const KeyframeOutput&)> on_keyframe;
   std::function<void(const ObservabilityOutput&)> on_observability;
   std::function<void(const HealthOutput&)> on_health;
+  /// Scan-to-map: each keyframe cloud added to the local map, in W (e.g. to save the map).
+  std::function<void(const MapCloudOutput&)> on_map_cloud;
 };
 
 }  // namespace lion

@@ -12,9 +12,11 @@
 /// bit-identical for any thread count.
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "lion/config/estimator_config.h"
 #include "lion/core/se3.h"
+#include "lion/lidar/local_map.h"
 #include "lion/lidar/preprocessed_cloud.h"
 
 namespace lion {
@@ -37,6 +39,12 @@ struct GicpResult {
   std::size_t num_inliers = 0;
 };
 
+/// A source point and its nearest target point (within max_correspondence_distance).
+struct GicpCorrespondence {
+  std::size_t source = 0;
+  std::size_t target = 0;
+};
+
 class Gicp {
  public:
   /// Validates the config (throws ConfigError).
@@ -54,9 +62,23 @@ class Gicp {
   GicpLinearization linearize(const PreprocessedCloud& target, const PreprocessedCloud& source,
                               const Pose& T_target_source) const;
 
+  /// The same against the local map (scan-to-map): the target frame is W, the result is
+  /// T_W_source. Map points and covariances are as LocalMap holds them.
+  GicpResult align(const LocalMap& target, const PreprocessedCloud& source, const Pose& T_W_source_guess) const;
+  GicpLinearization linearize(const LocalMap& target, const PreprocessedCloud& source, const Pose& T_W_source) const;
+  /// The source points with a map point within max_correspondence_distance at T_W_source,
+  /// in source order (e.g. for the observability of a scan-to-map match).
+  std::vector<GicpCorrespondence> correspondences(const LocalMap& target, const PreprocessedCloud& source,
+                                                  const Pose& T_W_source) const;
+
   const GicpConfig& config() const { return config_; }
 
  private:
+  template <class Target>
+  GicpLinearization linearizeAgainst(const Target& target, const PreprocessedCloud& source, const Pose& T) const;
+  template <class Target>
+  GicpResult alignTo(const Target& target, const PreprocessedCloud& source, const Pose& T_target_source_guess) const;
+
   GicpConfig config_;
   struct Arena;                  ///< TBB task arena, only when num_threads > 1
   std::unique_ptr<Arena> arena_;

@@ -11,6 +11,8 @@
 
 #include "lion/config/estimator_config.h"
 #include "lion/core/se3.h"
+#include "lion/lidar/gicp.h"
+#include "lion/lidar/local_map.h"
 #include "lion/lidar/preprocessed_cloud.h"
 
 namespace lion {
@@ -37,5 +39,12 @@ ObservabilityResult observabilityFromInformation(const Mat6& A, std::size_t num_
 
 /// Same from a preprocessed (aligned) scan: its points and its GICP-covariance normals.
 ObservabilityResult computeObservability(const PreprocessedCloud& cloud, const ObservabilityConfig& config);
+
+/// The same for a scan matched to the local map: each matched scan point (in L) with the
+/// normal of its map point rotated into L (the map's surface where the scan saw it), so
+/// kappa describes the constraint the scan-to-map match really had.
+ObservabilityResult computeMapObservability(const PreprocessedCloud& scan_L, const LocalMap& map,
+                                            const std::vector<GicpCorrespondence>& matches, const Pose& T_W_L,
+                                            const ObservabilityConfig& config);
 
 }  // namespace lion
