@@ -1,13 +1,16 @@
-// lion run BAG [--config FILE] [--method lion|scan-to-scan|wio|hero] --out DIR
+// lion run BAG [--config FILE] [--method lion|scan-to-scan|wio|hero] --out DIR [--map FILE]
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "command.h"
 #include "lion/config/lion_config.h"
 #include "lion/io/bag_reader.h"
+#include "lion/io/point_cloud_file.h"
+#include "lion/lidar/voxel_map_accumulator.h"
 #include "lion/pipeline/factory.h"
 #include "lion/pipeline/feed.h"
 #include "run_writer.h"
@@ -20,7 +23,21 @@ struct RunOptions {
   std::string method = "lion";
   std::string out;
   double max_duration = 0.0;
+  std::string map_file;
+  double map_voxel = 0.2;
 };
+
+/// Writes the run's map (.ply: binary PLY, else binary PCD), x y z of the voxel centroids.
+void writeMap(const std::string& path, const lion::VoxelMapAccumulator& map) {
+  lion::LidarScan cloud;
+  for (const lion::Vec3& p : map.centroids()) {
+    lion::LidarPoint q;
+    q.p_L = p.cast<float>();  // the cloud is in W
+    cloud.points.push_back(q);
+  }
+  const bool ply = path.size() >= 4 && path.compare(path.size() - 4, 4, ".ply") == 0;
+  lion::writePointCloudFile(path, cloud, ply ? lion::PointCloudFileFormat::kPlyBinary : lion::PointCloudFileFormat::kPcdBinary);
+}
 
 void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double wall) {
   std::printf("  data: %.1f s, %zu IMU samples, %zu scans\n", span, s.imu_samples, s.scans);
@@ -33,6 +50,10 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
   if (s.long_baseline_factors > 0 || s.long_baseline_rejected > 0) {
     std::printf("  long-baseline lidar factors: %zu (%zu rejected by the GICP checks)\n", s.long_baseline_factors,
                 s.long_baseline_rejected);
+  }
+  if (s.map_points > 0 || s.map_resets > 0) {
+    std::printf("  local map: %zu points at the end, %.1f MB at most, %zu restarts\n", s.map_points,
+                static_cast<double>(s.map_peak_bytes) / 1e6, s.map_resets);
   }
   std::printf("  time: %.2f s wall (%.1fx real time); front-end %.2f ms/scan, back-end %.2f ms/scan\n", wall,
               wall > 0 ? span / wall : 0.0, s.mean_frontend_ms, s.mean_backend_ms);
@@ -75,8 +96,17 @@ void run(const RunOptions& o) {
   const lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   const lion::PipelineMethod method = lion::parsePipelineMethod(o.method);
   lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));
+  if (!o.map_file.empty() && method != lion::PipelineMethod::kLion && method != lion::PipelineMethod::kHero) {
+    throw lion::cli::CommandFailure("--map needs LION's keyframes: --method lion or hero");
+  }
   lion::cli::RunWriter writer(o.out, method);
-  const auto pipeline = lion::makePipeline(method, config, writer.sinks());
+  lion::PipelineSinks sinks = writer.sinks();
+  std::optional<lion::VoxelMapAccumulator> map;
+  if (!o.map_file.empty()) {
+    map.emplace(o.map_voxel);
+    sinks.on_map_cloud = [&map](const lion::MapCloudOutput& c) { map->add(c.points_W); };
+  }
+  const auto pipeline = lion::makePipeline(method, config, std::move(sinks));
 
   lion::FeedOptions fo;
   fo.max_duration = o.max_duration;
@@ -91,6 +121,7 @@ void run(const RunOptions& o) {
   const lion::FeedResult fed = lion::feed(reader, *pipeline, fo);
   if (progress) std::printf("\r%60s\r", "");
   writer.close();
+  if (map) writeMap(o.map_file, *map);
 
   const lion::PipelineSummary s = pipeline->summary();
   const double span = fed.all.span(), wall = fed.wall_seconds;
@@ -99,6 +130,7 @@ void run(const RunOptions& o) {
   if (s.wio) printWioSummary(s, span, wall);
   if (s.supervisor) printSupervisorSummary(s);
   std::printf("  outputs in %s: %s\n", o.out.c_str(), writer.fileList().c_str());
+  if (map) std::printf("  map: %s (%zu points, %.2f m voxels)\n", o.map_file.c_str(), map->numVoxels(), o.map_voxel);
   if (!s.failure.empty()) throw lion::cli::CommandFailure(s.failure);
 }
 
@@ -112,6 +144,10 @@ lion::cli::CommandRegistrar reg(40, [](CLI::App& app) {
       ->check(CLI::IsMember(lion::pipelineMethodNames()));
   sub->add_option("--out", o->out, "output directory")->required();
   sub->add_option("--duration", o->max_duration, "stop after this many seconds of data (0: all)");
+  sub->add_option("--map", o->map_file, "write the run's map of keyframe points in W (.pcd, or .ply) (lion, hero)");
+  sub->add_option("--map-voxel", o->map_voxel, "voxel size of the --map file [m]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
   sub->callback([o] { run(*o); });
 });
 

@@ -168,6 +168,21 @@ bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from,
   return true;
 }
 
+bool FixedLagSmoother::addLidarMapFactor(const LidarMapMeasurement& m, Keyframe& cur) {
+  const bool finite = finitePose(m.T_W_L) && m.information.allFinite();
+  const bool symmetric = finite && (m.information - m.information.transpose()).norm() <= 1e-6 * (1.0 + m.information.norm());
+  if (!finite || !symmetric) {
+    spdlog::warn("FixedLagSmoother: lidar map measurement at t={:.6f} is not finite/symmetric; ignored", cur.t);
+    return false;
+  }
+  const Mat6 info = m.information / config_.lidar_covariance_scale;
+  std::unique_ptr<ceres::LossFunction> loss;
+  if (config_.lidar_robust_kernel == RobustKernel::kHuber) loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
+  if (config_.lidar_robust_kernel == RobustKernel::kCauchy) loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
+  addFactor(FactorKind::kLidar, makeLidarMapFactor(m.T_W_L, info), {cur.pose, T_B_L_}, std::move(loss));
+  return true;
+}
+
 void FixedLagSmoother::addLinkFactors(const std::vector<LidarLink>& links, Keyframe& cur, SmootherResult& res) {
   for (const LidarLink& link : links) {
     Keyframe* from = nullptr;
@@ -231,7 +246,8 @@ bool FixedLagSmoother::appendPredictedKeyframe(double t, const Preintegration& p
 SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& preint,
                                              const std::optional<LidarMeasurement>& lidar,
                                              const std::optional<WheelVelocityMeasurement>& wheel,
-                                             const std::vector<LidarLink>& links) {
+                                             const std::vector<LidarLink>& links,
+                                             const std::optional<LidarMapMeasurement>& lidar_map) {
   const auto t_start = std::chrono::steady_clock::now();
   SmootherResult res;
   auto reject = [&](const std::string& why) {
@@ -253,6 +269,9 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
     res.message = "lidar measurement ignored (not finite or not symmetric)";
   }
   addLinkFactors(links, cur, res);
+  if (lidar_map && !addLidarMapFactor(*lidar_map, cur)) {
+    res.message = "lidar map measurement ignored (not finite or not symmetric)";
+  }
   if (wheel) addWheelFactor(*wheel, cur);
 
   SmootherResult solved = solve();

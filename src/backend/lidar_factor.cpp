@@ -51,6 +51,42 @@ struct LidarRelativePoseResidual {
   Mat6 sqrt_info;
 };
 
+/// The same error for an absolute lidar pose: T_pred = T_W_Bj T_B_L.
+struct LidarMapPoseResidual {
+  LidarMapPoseResidual(const Pose& T_meas, const Mat6& sqrt_info)
+      : q_meas_inv(Quat(T_meas.linear()).normalized().conjugate()),
+        t_meas(T_meas.translation()),
+        sqrt_info(sqrt_info) {}
+
+  template <typename T>
+  bool operator()(const T* pose_j, const T* ext, T* residual) const {
+    using Q = Eigen::Quaternion<T>;
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Map<const Q> q_j(pose_j), q_e(ext);
+    const Eigen::Map<const V3> t_j(pose_j + 4), t_e(ext + 4);
+    // T_W_Lj = T_W_Bj T_B_L; dT = T_meas^-1 T_W_Lj.
+    const Q q_pred = q_j * q_e;
+    const V3 t_pred = q_j * t_e + t_j;
+    const Q q_m_inv = q_meas_inv.cast<T>();
+    const Q q_err = q_m_inv * q_pred;
+    const V3 t_err = q_m_inv * (t_pred - t_meas.cast<T>());
+    T q_wxyz[4] = {q_err.w(), q_err.x(), q_err.y(), q_err.z()};
+    if (q_wxyz[0] < T(0)) {
+      for (T& c : q_wxyz) c = -c;
+    }
+    Eigen::Matrix<T, 6, 1> e;
+    ceres::QuaternionToAngleAxis(q_wxyz, e.data());
+    e.template tail<3>() = t_err;
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residual);
+    r = sqrt_info.cast<T>() * e;
+    return true;
+  }
+
+  Quat q_meas_inv;
+  Vec3 t_meas;
+  Mat6 sqrt_info;
+};
+
 }  // namespace
 
 Eigen::MatrixXd sqrtInformation(const Eigen::MatrixXd& A) {
@@ -64,6 +100,11 @@ std::unique_ptr<ceres::CostFunction> makeLidarFactor(const Pose& T_Lprev_Lcurr, 
   const Mat6 S = sqrtInformation(information);
   return std::make_unique<ceres::AutoDiffCostFunction<LidarRelativePoseResidual, 6, 7, 7, 7>>(
       new LidarRelativePoseResidual(T_Lprev_Lcurr, S));
+}
+
+std::unique_ptr<ceres::CostFunction> makeLidarMapFactor(const Pose& T_W_L, const Mat6& information) {
+  const Mat6 S = sqrtInformation(information);
+  return std::make_unique<ceres::AutoDiffCostFunction<LidarMapPoseResidual, 6, 7, 7>>(new LidarMapPoseResidual(T_W_L, S));
 }
 
 }  // namespace lion

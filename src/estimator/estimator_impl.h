@@ -47,6 +47,7 @@ struct ScanFrame {
   Pose guess = Pose::Identity();          ///< T_Lprev_Lcurr from the IMU
   bool map_matched = false;               ///< scan-to-map: GICP against the local map ran
   Pose T_W_L_map = Pose::Identity();      ///< scan-to-map: its result
+  std::optional<LidarMapMeasurement> map_measurement;  ///< scan-to-map: the accepted result, for the smoother
   // lidar measurement, observability
   bool standstill = false;                ///< zero-velocity update instead of GICP
   LidarCheck lidar;                       ///< the lidar measurement or why there is none
@@ -131,10 +132,11 @@ struct Estimator::Impl {
   bool smooth(ScanFrame& f);
   void keepForNextScan(const ScanFrame& f);
   void reportHealth(const ScanFrame& f);
-  /// Scan-to-map: adds the keyframe cloud at its smoothed pose (after restarting the map
-  /// when the lidar has been lost for lidar_acceptance.max_consecutive_failures scans).
-  void updateLocalMap(const ScanFrame& f);
-  void addToLocalMap(double t, const PreprocessedCloud& cloud, const Pose& T_W_L);
+  /// The keyframe cloud at its smoothed pose into the local map (scan-to-map; restarted
+  /// first when the lidar has been lost for lidar_acceptance.max_consecutive_failures
+  /// scans) and out through on_map_cloud.
+  void updateMap(const ScanFrame& f);
+  void addKeyframeCloud(double t, const PreprocessedCloud& cloud, const Pose& T_W_L);
   void emitKeyframe(const ScanFrame& f);
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).

@@ -96,7 +96,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool afte
   if (smooth(f) && f.wheel.velocity) wheel_aiding.accepted(t_end, *f.wheel.speed);
   keepForNextScan(f);
   reportHealth(f);
-  updateLocalMap(f);
+  updateMap(f);
   emitKeyframe(f);
 }
 
@@ -110,7 +110,7 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
   PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
   startWindow(x0, init.bias);
   prev_cloud = pp.cloud;
-  if (local_map && hasPoints(pp.cloud)) addToLocalMap(t_end, *pp.cloud, x0.T_W_B * T_B_L);
+  if (hasPoints(pp.cloud)) addKeyframeCloud(t_end, *pp.cloud, x0.T_W_B * T_B_L);
   if (hasPoints(pp.cloud)) long_baseline.add(t_end, pp.cloud);
   prev_kf_time = t_end;
   have_keyframe = true;
@@ -165,14 +165,16 @@ void Estimator::Impl::measureLidar(ScanFrame& f) {
     f.lidar.measurement = standstill.zeroMotion();
     ++summary.scans_standstill;
   } else if (f.have_scan && f.have_prev && local_map) {
-    // Scan-to-map: T_W_Lcurr from the map, then relative to the previous keyframe's current
-    // estimate (GICP's H is on the right perturbation of the scan pose, the same for both).
+    // Scan-to-map: T_W_Lcurr from the map. The acceptance checks see it relative to the
+    // previous keyframe, like a scan-to-scan result (GICP's H is on the right perturbation
+    // of the scan pose, the same for both); the smoother gets it as an absolute factor.
     const Pose T_W_Lprev = last_kf.state.T_W_B * T_B_L;
     GicpResult r = gicp.align(*local_map, *f.cloud, T_W_Lprev * f.guess);
     f.map_matched = true;
     f.T_W_L_map = r.T_target_source;
     r.T_target_source = T_W_Lprev.inverse() * r.T_target_source;
     f.lidar = lidar_acceptance.check(r, f.guess, f.cloud->size());
+    if (f.lidar.measurement) f.map_measurement = LidarMapMeasurement{f.T_W_L_map, f.lidar.measurement->information};
     if (f.lidar.degenerate_removed) ++summary.scans_degenerate;
   } else if (f.have_scan && f.have_prev) {
     const GicpResult r = gicp.align(*prev_cloud, *f.cloud, f.guess);
@@ -218,7 +220,10 @@ void Estimator::Impl::linkLongBaseline(ScanFrame& f) {
 
 bool Estimator::Impl::smooth(ScanFrame& f) {
   const auto t_back = Clock::now();
-  const SmootherResult res = smoother->addKeyframe(f.t_end, *f.pre, f.lidar.measurement, f.wheel.velocity, f.links);
+  // Scan-to-map: the lidar factor ties the keyframe to the map instead of the previous keyframe.
+  const auto& lidar_prev = f.map_measurement ? std::optional<LidarMeasurement>() : f.lidar.measurement;
+  const SmootherResult res =
+      smoother->addKeyframe(f.t_end, *f.pre, lidar_prev, f.wheel.velocity, f.links, f.map_measurement);
   summary.long_baseline_factors += static_cast<std::size_t>(res.links_added);
   summary.long_baseline_rejected += static_cast<std::size_t>(res.links_ignored);
   f.backend_ms = msSince(t_back);
@@ -285,21 +290,27 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
   if (callbacks.on_health) callbacks.on_health(health);
 }
 
-void Estimator::Impl::updateLocalMap(const ScanFrame& f) {
-  if (!local_map || !f.have_scan) return;
+void Estimator::Impl::updateMap(const ScanFrame& f) {
+  if (!f.have_scan) return;
   const auto max_failures = static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures);
-  if (consecutive_lidar_failures >= max_failures && !local_map->empty()) {
+  if (local_map && consecutive_lidar_failures >= max_failures && !local_map->empty()) {
     spdlog::warn("t={:.3f}: {} scans in a row did not match the local map: the map restarts from this scan", f.t_end,
                  consecutive_lidar_failures);
     local_map->clear();
     ++summary.map_resets;
   }
-  addToLocalMap(f.t_end, *f.cloud, last_kf.state.T_W_B * T_B_L);
+  // A keyframe placed by the IMU alone (its scan rejected) would put its points where the
+  // prediction drifted to: it does not go into the map (unless the map is empty).
+  const bool placed_by_lidar = f.lidar.measurement.has_value();
+  if (local_map && !placed_by_lidar && !local_map->empty()) return;
+  addKeyframeCloud(f.t_end, *f.cloud, last_kf.state.T_W_B * T_B_L);
 }
 
-void Estimator::Impl::addToLocalMap(double t, const PreprocessedCloud& cloud, const Pose& T_W_L) {
-  local_map->insert(cloud, T_W_L);
-  summary.map_peak_bytes = std::max(summary.map_peak_bytes, local_map->memoryBytes());
+void Estimator::Impl::addKeyframeCloud(double t, const PreprocessedCloud& cloud, const Pose& T_W_L) {
+  if (local_map) {
+    local_map->insert(cloud, T_W_L);
+    summary.map_peak_bytes = std::max(summary.map_peak_bytes, local_map->memoryBytes());
+  }
   if (callbacks.on_map_cloud) {
     MapCloudOutput out;
     out.t = t;

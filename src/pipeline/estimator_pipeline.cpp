@@ -17,6 +17,7 @@ EstimatorCallbacks estimatorCallbacks(PipelineSinks sinks) {
   cb.on_keyframe = std::move(sinks.on_keyframe);
   cb.on_observability = std::move(sinks.on_observability);
   cb.on_health = std::move(sinks.on_health);
+  cb.on_map_cloud = std::move(sinks.on_map_cloud);
   return cb;
 }
 

@@ -9,6 +9,7 @@ hero::HeroCallbacks heroCallbacks(PipelineSinks sinks) {
   cb.lion.on_keyframe = std::move(sinks.on_keyframe);
   cb.lion.on_observability = std::move(sinks.on_observability);
   cb.lion.on_health = std::move(sinks.on_health);
+  cb.lion.on_map_cloud = std::move(sinks.on_map_cloud);
   cb.on_switch = std::move(sinks.on_switch);
   if (sinks.on_odometry || sinks.on_supervised) {
     cb.on_odometry = [odometry = std::move(sinks.on_odometry),

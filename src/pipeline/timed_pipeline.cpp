@@ -27,6 +27,7 @@ PipelineSinks TimedPipeline::timedSinks(PipelineSinks sinks) {
   s.on_odometry = untimed(std::move(sinks.on_odometry));
   s.on_observability = untimed(std::move(sinks.on_observability));
   s.on_health = untimed(std::move(sinks.on_health));
+  s.on_map_cloud = untimed(std::move(sinks.on_map_cloud));
   s.on_switch = untimed(std::move(sinks.on_switch));
   s.on_supervised = untimed(std::move(sinks.on_supervised));
   s.on_keyframe = [this, keyframe = untimed(std::move(sinks.on_keyframe))](const KeyframeOutput& k) {

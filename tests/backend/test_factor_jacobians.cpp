@@ -116,6 +116,49 @@ TEST(LidarFactor, ResidualIsWhitenedBoxMinusToFirstOrder) {
   EXPECT_LT(r.norm(), 1e-12);
 }
 
+TEST(LidarMapFactor, JacobiansMatchNumerical) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    double pj[7], ext[7], meas[7];
+    randomPose(rng, pj);
+    randomPose(rng, ext);
+    Vec6 xi;
+    for (int k = 0; k < 6; ++k) xi[k] = 0.5 * u(rng);
+    poseToParams(paramsToPose(pj) * paramsToPose(ext) * expSE3(xi), meas);
+    Eigen::Matrix<double, 6, 6> A;
+    for (int k = 0; k < 36; ++k) A.data()[k] = u(rng);
+    const Mat6 info = A * A.transpose() + Mat6::Identity();
+    const auto cost = makeLidarMapFactor(paramsToPose(meas), info);
+    const FactorRef f{cost.get(), {pj, ext}, {kPose, kPose}};
+    EXPECT_LT(test::maxJacobianError(f), 1e-6) << "trial " << trial;
+  }
+}
+
+TEST(LidarMapFactor, ResidualIsWhitenedBoxMinusToFirstOrder) {
+  const Pose T_W_Bj = makePose(expSO3(Vec3(0.15, 0.1, 0.5)), Vec3(1.5, 2.2, 2.9));
+  const Pose T_B_L = makePose(expSO3(Vec3(0.0, 0.05, 1.5)), Vec3(0.1, 0.2, 0.3));
+  const Pose T_pred = T_W_Bj * T_B_L;
+  Vec6 xi;
+  xi << 1e-4, -2e-4, 3e-4, 1e-4, 2e-4, -1e-4;
+  const Pose T_meas = T_pred * expSE3(-xi);  // so T_meas^-1 T_pred = Exp(xi)
+  Mat6 info = Mat6::Zero();
+  info.diagonal() << 4, 4, 4, 9, 9, 9;
+  const auto cost = makeLidarMapFactor(T_meas, info);
+  double pj[7], ext[7];
+  poseToParams(T_W_Bj, pj);
+  poseToParams(T_B_L, ext);
+  double const* params[] = {pj, ext};
+  Vec6 r;
+  cost->Evaluate(params, r.data(), nullptr);
+  Vec6 expected;
+  expected << 2 * xi.head<3>(), 3 * xi.tail<3>();
+  EXPECT_LT((r - expected).cwiseAbs().maxCoeff(), 5e-7);
+  const auto exact = makeLidarMapFactor(T_pred, info);
+  exact->Evaluate(params, r.data(), nullptr);
+  EXPECT_LT(r.norm(), 1e-12);
+}
+
 TEST(LinearPrior, JacobiansMatchNumericalAwayFromLinearizationPoint) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -269,6 +269,61 @@ TEST(Smoother, LidarLinkFromOutsideTheWindowIsIgnored) {
   EXPECT_EQ(r.links_ignored, 3);
 }
 
+/// Noisy IMU, lidar poses with 2 cm / 0.1 deg noise: relative (scan-to-scan) or absolute
+/// in W (scan-to-map, as against a map without error). Returns the largest position error
+/// of the latest keyframe over the run.
+double maxLatestError(bool absolute, double duration) {
+  test::Scenario sc;
+  sc.imu.add_noise = true;
+  std::mt19937 rng(17);
+  SmootherConfig cfg;
+  cfg.lidar_covariance_scale = 1.0;
+  FixedLagSmoother s(cfg, test::extrinsicsFrom(sc.T_B_L_true, false), kGravity);
+  s.initialize(sc.imu.traj.state(0.0), ImuBias{}, sc.prior);
+  const double sr = 2e-3, st = 2e-2;
+  double worst = 0.0;
+  for (int k = 1; k <= static_cast<int>(std::lround(duration / 0.1)); ++k) {
+    const double t0 = (k - 1) * 0.1, t1 = k * 0.1;
+    const Preintegration pre = sc.imu.preintegrate(t0, t1, s.latest().bias);
+    SmootherResult r;
+    if (absolute) {
+      const LidarMeasurement noisy = test::relativeLidar(sc.imu.traj, sc.T_B_L_true, t1, t1, sr, st, &rng);
+      LidarMapMeasurement m;
+      m.T_W_L = sc.imu.traj.T_W_B(t1) * sc.T_B_L_true * noisy.T_Lprev_Lcurr;  // truth * Exp(noise)
+      m.information = noisy.information;
+      r = s.addKeyframe(t1, pre, std::nullopt, std::nullopt, {}, m);
+    } else {
+      r = s.addKeyframe(t1, pre, test::relativeLidar(sc.imu.traj, sc.T_B_L_true, t0, t1, sr, st, &rng));
+    }
+    EXPECT_TRUE(r.ok) << r.message;
+    worst = std::max(worst, positionError(s.latest(), sc.imu.traj));
+  }
+  return worst;
+}
+
+TEST(Smoother, MapFactorsBoundTheErrorWhereRelativeFactorsDrift) {
+  const double relative = maxLatestError(false, 30.0), map = maxLatestError(true, 30.0);
+  std::printf("30 s, 2 cm lidar noise: largest latest-keyframe error %.3f m relative, %.3f m with map factors\n",
+              relative, map);
+  EXPECT_LT(map, 0.05);  // a few sigma of one measurement, smoothed by the IMU
+  EXPECT_LT(map, 0.5 * relative);
+}
+
+TEST(Smoother, IgnoresANonFiniteMapMeasurement) {
+  test::Scenario sc;
+  sc.duration = 1.0;
+  FixedLagSmoother s(SmootherConfig{}, test::extrinsicsFrom(sc.T_B_L_true), kGravity);
+  test::runScenario(sc, s);
+  LidarMapMeasurement m;
+  m.T_W_L = sc.imu.traj.T_W_B(1.1) * sc.T_B_L_true;
+  m.information(2, 2) = std::numeric_limits<double>::quiet_NaN();
+  const SmootherResult r =
+      s.addKeyframe(1.1, sc.imu.preintegrate(1.0, 1.1, s.latest().bias), std::nullopt, std::nullopt, {}, m);
+  EXPECT_TRUE(r.ok);
+  EXPECT_NE(r.message.find("map measurement ignored"), std::string::npos) << r.message;
+  EXPECT_LT(positionError(s.latest(), sc.imu.traj), 1e-3);
+}
+
 TEST(Smoother, FixedExtrinsicIsNotEstimated) {
   test::Scenario sc;
   sc.duration = 4.0;

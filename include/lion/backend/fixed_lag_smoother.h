@@ -60,10 +60,13 @@ class FixedLagSmoother {
   /// factor as `lidar`, between those two keyframes); a link whose t_from is not a
   /// keyframe of the window, or that is not finite, is ignored with a warning (counted in
   /// SmootherResult::links_ignored).
+  /// lidar_map: optionally, the keyframe's absolute lidar pose from a map fixed in W
+  /// (scan-to-map), a unary factor on T_W_Bj T_B_L (lidar_factor.h).
   SmootherResult addKeyframe(double t, const Preintegration& preint,
                              const std::optional<LidarMeasurement>& lidar = std::nullopt,
                              const std::optional<WheelVelocityMeasurement>& wheel = std::nullopt,
-                             const std::vector<LidarLink>& links = {});
+                             const std::vector<LidarLink>& links = {},
+                             const std::optional<LidarMapMeasurement>& lidar_map = std::nullopt);
 
   /// The window's states, oldest first.
   std::vector<KeyframeEstimate> keyframes() const;
@@ -102,6 +105,8 @@ class FixedLagSmoother {
   bool addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t);
   /// Long-baseline lidar factors into `cur`; counts them in res.links_added / links_ignored.
   void addLinkFactors(const std::vector<LidarLink>& links, Keyframe& cur, SmootherResult& res);
+  /// The scan-to-map factor on `cur`; false (ignored, warned) when not finite or symmetric.
+  bool addLidarMapFactor(const LidarMapMeasurement& m, Keyframe& cur);
   /// The wheel velocity factor on `cur`, unless not finite (warning).
   void addWheelFactor(const WheelVelocityMeasurement& wheel, Keyframe& cur);
 

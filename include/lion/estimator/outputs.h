@@ -27,10 +27,11 @@ struct KeyframeOutput {
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-/// A keyframe's deskewed, downsampled cloud as added to the local map (scan-to-map).
+/// A LION keyframe's deskewed, downsampled cloud in W, at the keyframe's smoothed pose when
+/// it was added (with scan-to-map: as it went into the local map).
 struct MapCloudOutput {
   double t = 0.0;
-  std::vector<Vec3> points_W;           ///< at the keyframe's smoothed pose when added [m]
+  std::vector<Vec3> points_W;           ///< [m]
 };
 
 /// Observability of one scan (paper: kappa(A_tt)).
@@ -117,7 +118,7 @@ struct EstimatorCallbacks {
   std::function<void(const KeyframeOutput&)> on_keyframe;
   std::function<void(const ObservabilityOutput&)> on_observability;
   std::function<void(const HealthOutput&)> on_health;
-  /// Scan-to-map: each keyframe cloud added to the local map, in W (e.g. to save the map).
+  /// Each keyframe's cloud in W (lion run --map saves them; LION method only).
   std::function<void(const MapCloudOutput&)> on_map_cloud;
 };
 

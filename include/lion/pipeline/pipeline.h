@@ -46,6 +46,8 @@ struct PipelineSinks {
   std::function<void(const KeyframeOutput&)> on_keyframe;
   std::function<void(const ObservabilityOutput&)> on_observability;
   std::function<void(const HealthOutput&)> on_health;
+  /// Each LION keyframe's cloud in W (lion, and HeRO when LION is one of its sources).
+  std::function<void(const MapCloudOutput&)> on_map_cloud;
   /// HeRO only: each switch of the active source (the first is the start, from "").
   std::function<void(const hero::SwitchRecord&)> on_switch;
   /// HeRO only: the supervised output with the index of its source (also on on_odometry).
