@@ -103,6 +103,7 @@ struct Estimator::Impl {
   Pose T_B_L;                            ///< current extrinsic estimate
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());  ///< latest extrinsic sigmas (KeyframeOutput)
   std::size_t consecutive_lidar_failures = 0;
+  bool map_restarted_in_failure_streak = false;  ///< scan-to-map: the map restarted since the last accepted scan
 
   // ---- the scan-to-scan baseline (EstimatorMethod::kScanToScan only)
   std::unique_ptr<ScanToScanOdometry> scan_to_scan;

@@ -293,7 +293,10 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
 void Estimator::Impl::updateMap(const ScanFrame& f) {
   if (!f.have_scan) return;
   const auto max_failures = static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures);
-  if (local_map && consecutive_lidar_failures >= max_failures && !local_map->empty()) {
+  if (consecutive_lidar_failures == 0) map_restarted_in_failure_streak = false;
+  if (local_map && consecutive_lidar_failures >= max_failures && !map_restarted_in_failure_streak &&
+      !local_map->empty()) {
+    map_restarted_in_failure_streak = true;
     spdlog::warn("t={:.3f}: {} scans in a row did not match the local map: the map restarts from this scan", f.t_end,
                  consecutive_lidar_failures);
     local_map->clear();

@@ -2,6 +2,7 @@
 // pipeline` and `lion bench table1 --quick` (real processes, real files).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 
 #include "common/run_command.h"
 #include "lion/eval/evaluate.h"
+#include "lion/io/point_cloud_file.h"
 #include "lion/io/tum.h"
 
 namespace {
@@ -106,6 +108,50 @@ TEST(BenchCli, Table1QuickRunsEveryMethodOnEveryRun) {
   EXPECT_NE(r.out.find("ordering"), std::string::npos);
   // Every cell was evaluated (no "failed").
   EXPECT_EQ(r.out.find("FAILED"), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(RunMethodsCli, ScanToMapWritesItsMapAndBothKappas) {
+  const fs::path cfg = dir_ / "s2m.yaml";
+  {
+    std::ifstream in(dir_ / "sim/calibration.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const std::string key = "registration: scan-to-scan";
+    const auto at = yaml.find(key);
+    ASSERT_NE(at, std::string::npos) << "calibration.yaml names frontend.registration";
+    yaml.replace(at, key.size(), "registration: scan-to-map");
+    std::ofstream(cfg) << yaml;
+  }
+  const fs::path map = dir_ / "map.pcd";
+  const Result r = run(lion() + " run " + bag().string() + " --config " + cfg.string() + " --out " +
+                       (dir_ / "s2m").string() + " --map " + map.string() + " --map-voxel 0.5");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("local map:"), std::string::npos) << r.out;
+  const lion::LidarScan cloud = lion::readPointCloudFile(map.string());
+  EXPECT_GT(cloud.points.size(), 1000u);
+  // The shaft runs along x from the start: every map point lies within its 5.5 m x 2.6 m
+  // section (the robot's frame starts about 0.5 m above the floor), with a margin.
+  for (const lion::LidarPoint& p : cloud.points) {
+    ASSERT_LT(std::abs(p.p_L.y()), 3.5);
+    ASSERT_GT(p.p_L.z(), -1.5);
+    ASSERT_LT(p.p_L.z(), 3.0);
+  }
+  const auto obs = lines(dir_ / "s2m/observability.csv");
+  ASSERT_GT(obs.size(), 50u);
+  EXPECT_NE(obs[0].find(",kappa_scan,kappa_map"), std::string::npos) << obs[0];
+  EXPECT_EQ(obs[obs.size() / 2].find("nan"), std::string::npos) << obs[obs.size() / 2];  // both kappas filled
+}
+
+TEST_F(RunMethodsCli, MapNeedsAMethodWithKeyframes) {
+  const Result r = run(lion() + " run " + bag().string() + " --method wio --out " + (dir_ / "w").string() + " --map " +
+                       (dir_ / "m.pcd").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--map needs"), std::string::npos) << r.out;
 }
 
 }  // namespace
