@@ -7,6 +7,15 @@
 
 namespace lion {
 
+std::string LionConfig::validate() const {
+  if (extrinsics.estimate_online && frontend.registration == FrontendRegistration::kScanToMap) {
+    return "extrinsics.estimate_online needs frontend.registration: scan-to-scan (scan-to-map ties each scan to a "
+           "map built with the extrinsic being estimated, which biases the estimate and its sigma)";
+  }
+  return "";
+}
+
+
 const cfg::MovedKeys& movedConfigKeys() {
   static const cfg::MovedKeys table = {
       {"wio.T_B_wheel", "wheel.T_B_wheel"},

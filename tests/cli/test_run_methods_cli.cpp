@@ -115,18 +115,7 @@ TEST(BenchCli, Table1QuickRunsEveryMethodOnEveryRun) {
 namespace {
 
 TEST_F(RunMethodsCli, ScanToMapWritesItsMapAndBothKappas) {
-  const fs::path cfg = dir_ / "s2m.yaml";
-  {
-    std::ifstream in(dir_ / "sim/calibration.yaml");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string yaml = text.str();
-    const std::string key = "registration: scan-to-scan";
-    const auto at = yaml.find(key);
-    ASSERT_NE(at, std::string::npos) << "calibration.yaml names frontend.registration";
-    yaml.replace(at, key.size(), "registration: scan-to-map");
-    std::ofstream(cfg) << yaml;
-  }
+  const fs::path cfg = dir_ / "sim/calibration.yaml";  // frontend.registration: scan-to-map, the default
   const fs::path map = dir_ / "map.pcd";
   const Result r = run(lion() + " run " + bag().string() + " --config " + cfg.string() + " --out " +
                        (dir_ / "s2m").string() + " --map " + map.string() + " --map-voxel 0.5");

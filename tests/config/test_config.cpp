@@ -29,6 +29,17 @@ TEST(Config, DefaultsAreValid) {
   EXPECT_EQ(c.lidar.time_field, LidarTimeField::kAuto);
 }
 
+TEST(Config, OnlineExtrinsicNeedsTheScanToScanFrontEnd) {
+  EXPECT_EQ(LionConfig{}.frontend.registration, FrontendRegistration::kScanToMap);
+  try {
+    loadConfigString("extrinsics: {estimate_online: true}\n");
+    FAIL() << "accepted estimate_online with scan-to-map";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("frontend.registration: scan-to-scan"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(loadConfigString("extrinsics: {estimate_online: true}\nfrontend: {registration: scan-to-scan}\n"));
+}
+
 TEST(Config, ReadsTheDocumentedKeys) {
   const LionConfig c = loadConfigString(R"(
 imu:   {topic: /imu/data, accel_noise_density: 0.003, gyro_noise_density: 0.0002, accel_random_walk: 1.0e-4, gyro_random_walk: 1.0e-5, gravity: 9.80}
@@ -37,6 +48,7 @@ wheel: {topic: /husky/odom}
 extrinsics:
   T_B_L: {translation: [0.0, 0.1, 0.0], rotation_xyzw: [0.0, 0.0, 0.0, 1.0]}
   estimate_online: true
+frontend: {registration: scan-to-scan}
 )");
   EXPECT_DOUBLE_EQ(c.imu.accel_noise_density, 0.003);
   EXPECT_DOUBLE_EQ(c.imu.gravity, 9.80);

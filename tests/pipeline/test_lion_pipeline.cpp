@@ -33,7 +33,8 @@ PipelineSinks collecting(Collected& c) {
 Collected direct(const RecordedRun& rec) {
   Collected c;
   const PipelineSinks s = collecting(c);
-  Estimator est(rec.config, EstimatorMethod::kLion, {s.on_odometry, s.on_keyframe, s.on_observability, s.on_health});
+  Estimator est(rec.config, EstimatorMethod::kLion,
+                {s.on_odometry, s.on_keyframe, s.on_observability, s.on_health, s.on_map_cloud});
   for (const SensorMessage& m : rec.messages) {
     switch (m.kind) {
       case SensorMessage::Kind::kImu: est.addImu(m.imu); break;

@@ -15,14 +15,17 @@ const sim::Scenario& mine() {
   return s;
 }
 
-void lidarInertial(LionConfig& c) { c.wheel_factor.enabled = false; }
+void scanToScan(LionConfig& c) {
+  c.wheel_factor.enabled = false;
+  c.frontend.registration = FrontendRegistration::kScanToScan;
+}
 void scanToMap(LionConfig& c) {
-  lidarInertial(c);
+  c.wheel_factor.enabled = false;
   c.frontend.registration = FrontendRegistration::kScanToMap;
 }
 
 TEST(LionMapSim, ScanToMapHoldsTheShaftWithoutWheels) {
-  const SimRun s2s = runOnSimulation(mine(), 40.0, PipelineMethod::kLion, lidarInertial);
+  const SimRun s2s = runOnSimulation(mine(), 40.0, PipelineMethod::kLion, scanToScan);
   const SimRun map = runOnSimulation(mine(), 40.0, PipelineMethod::kLion, scanToMap);
   const EvalResult es = evaluateRun(s2s.gt, s2s.odometry);
   const EvalResult em = evaluateRun(map.gt, map.odometry);

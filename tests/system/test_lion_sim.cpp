@@ -189,6 +189,7 @@ TEST(LionSim, CalibratesTheExtrinsicOnline) {
     return runOnSimulation(cal, 27.0, PipelineMethod::kLion, [&](LionConfig& c) {
       c.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
       c.extrinsics.estimate_online = true;
+      c.frontend.registration = FrontendRegistration::kScanToScan;  // online calibration needs it
       c.long_baseline.keyframes = long_baseline_keyframes;
     });
   };
@@ -276,8 +277,14 @@ TEST(LionSim, WheelGateSkipsASlipPatch) {
     }
     return true;
   };
-  const SimRun gated = runOnSimulation(m, 30.0, PipelineMethod::kLion, {}, slip);
-  const SimRun ungated = runOnSimulation(m, 30.0, PipelineMethod::kLion, [](LionConfig& c) { c.wheel_factor.gate_speed = 0.0; }, slip);
+  // The paper's scan-to-scan front-end, whose shaft slip the wheels must correct (against
+  // the local map the slip patch barely shows: measured 5.6 vs 5.5 cm final with and without the gate).
+  const auto paper = [](LionConfig& c) { c.frontend.registration = FrontendRegistration::kScanToScan; };
+  const SimRun gated = runOnSimulation(m, 30.0, PipelineMethod::kLion, paper, slip);
+  const SimRun ungated = runOnSimulation(m, 30.0, PipelineMethod::kLion, [&](LionConfig& c) {
+    paper(c);
+    c.wheel_factor.gate_speed = 0.0;
+  }, slip);
   const EvalResult eg = evaluateRun(gated.gt, gated.odometry);
   const EvalResult eu = evaluateRun(ungated.gt, ungated.odometry);
   std::printf("injected slip: gate 0.2 m/s final %.3f m (%zu wheel factors skipped) | no gate %.3f m\n",
@@ -326,13 +333,18 @@ TEST(LionSim, ZeroVelocityUpdateHoldsThePoseDuringAStop) {
   s.route.stops = {1.0, 15.0};  // 15 s at x = 6 m
   const double duration = 32.0;
   s.duration = duration;  // the route is planned over the scenario's duration
-  // Lidar-inertial (no wheel factor): the zero-velocity update against scan matching alone.
-  // (With the default wheel factor the wheels' zero speed also holds the stop: measured
-  // without the update 2.4 cm, 1.22 mrad.)
-  const SimRun on = runOnSimulation(s, duration, PipelineMethod::kLion, [](LionConfig& c) { c.wheel_factor.enabled = false; });
+  // Lidar-inertial (no wheel factor) with the paper's scan-to-scan front-end: the
+  // zero-velocity update against scan matching alone. (With the default wheel factor the
+  // wheels' zero speed also holds the stop: measured without the update 2.4 cm, 1.22 mrad;
+  // against the local map the stop holds without either: 3.7 cm, 0.3 mrad.)
+  const SimRun on = runOnSimulation(s, duration, PipelineMethod::kLion, [](LionConfig& c) {
+    c.wheel_factor.enabled = false;
+    c.frontend.registration = FrontendRegistration::kScanToScan;
+  });
   const SimRun off = runOnSimulation(s, duration, PipelineMethod::kLion, [](LionConfig& c) {
     c.zero_velocity.enabled = false;
     c.wheel_factor.enabled = false;
+    c.frontend.registration = FrontendRegistration::kScanToScan;
   });
   ASSERT_FALSE(on.gt.empty());
   // The stop: the longest ground-truth interval at rest after the start.

@@ -47,13 +47,13 @@ constexpr std::array<const char*, 2> enumNames(FrontendRegistration) { return {"
 
 /// The LION estimator's lidar front-end.
 struct FrontendConfig : cfg::Section {
-  FrontendRegistration registration = FrontendRegistration::kScanToScan;
+  FrontendRegistration registration = FrontendRegistration::kScanToMap;
 
   template <class V>
   void visit(V& v) {
     v("registration", registration, cfg::any(),
-      "scan-to-scan: GICP against the previous keyframe (the paper); scan-to-map: GICP against the local map "
-      "(local_map), the result enters the smoother as a factor from the previous keyframe");
+      "scan-to-map: GICP against the local map (local_map), an absolute lidar factor in W; scan-to-scan: GICP "
+      "against the previous keyframe, a relative factor (the paper's front-end; needed by extrinsics.estimate_online)");
   }
 };
 

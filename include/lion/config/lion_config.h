@@ -54,6 +54,9 @@ struct LionConfig : cfg::Section {
     v("wio", wio, {}, "wheel-inertial odometry (the WIO baseline)");
     v("hero", hero, {}, "supervisor of odometry sources (HeRO)");
   }
+  /// Cross-section rules: online extrinsic calibration needs the scan-to-scan front-end
+  /// (a map built with the extrinsic being estimated pulls the estimate towards its guess).
+  std::string validate() const;
 };
 
 /// Keys of earlier configs that moved (old dotted path -> new dotted path): reading one is
