@@ -19,6 +19,12 @@ constexpr BlockShape kSpeedBiasShape{BlockType::kVector, 9};
 
 bool finitePose(const Pose& T) { return T.matrix().allFinite(); }
 
+/// A lidar pose and information the smoother can use: finite, the information symmetric.
+bool usableLidarMeasurement(const Pose& T, const Mat6& information) {
+  return finitePose(T) && information.allFinite() &&
+         (information - information.transpose()).norm() <= 1e-6 * (1.0 + information.norm());
+}
+
 bool preintegrationFinite(const Preintegration& p) {
   return std::isfinite(p.deltaTime()) && p.deltaR().allFinite() && p.deltaV().allFinite() &&
          p.deltaP().allFinite() && p.covariance().allFinite();
@@ -153,33 +159,29 @@ KeyframeEstimate FixedLagSmoother::latest() const {
 
 Pose FixedLagSmoother::extrinsic() const { return paramsToPose(T_B_L_); }
 
+std::unique_ptr<ceres::LossFunction> FixedLagSmoother::lidarLoss() const {
+  if (config_.lidar_robust_kernel == RobustKernel::kHuber) return std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
+  if (config_.lidar_robust_kernel == RobustKernel::kCauchy) return std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
+  return nullptr;
+}
+
 bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t) {
-  const bool finite = finitePose(m.T_Lprev_Lcurr) && m.information.allFinite();
-  const bool symmetric = finite && (m.information - m.information.transpose()).norm() <= 1e-6 * (1.0 + m.information.norm());
-  if (!finite || !symmetric) {
+  if (!usableLidarMeasurement(m.T_Lprev_Lcurr, m.information)) {
     spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored", t);
     return false;
   }
-  const Mat6 info = m.information / config_.lidar_covariance_scale;
-  std::unique_ptr<ceres::LossFunction> loss;
-  if (config_.lidar_robust_kernel == RobustKernel::kHuber) loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
-  if (config_.lidar_robust_kernel == RobustKernel::kCauchy) loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
-  addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, info), {from.pose, to.pose, T_B_L_}, std::move(loss));
+  addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, m.information / config_.lidar_covariance_scale),
+            {from.pose, to.pose, T_B_L_}, lidarLoss());
   return true;
 }
 
 bool FixedLagSmoother::addLidarMapFactor(const LidarMapMeasurement& m, Keyframe& cur) {
-  const bool finite = finitePose(m.T_W_L) && m.information.allFinite();
-  const bool symmetric = finite && (m.information - m.information.transpose()).norm() <= 1e-6 * (1.0 + m.information.norm());
-  if (!finite || !symmetric) {
+  if (!usableLidarMeasurement(m.T_W_L, m.information)) {
     spdlog::warn("FixedLagSmoother: lidar map measurement at t={:.6f} is not finite/symmetric; ignored", cur.t);
     return false;
   }
-  const Mat6 info = m.information / config_.lidar_covariance_scale;
-  std::unique_ptr<ceres::LossFunction> loss;
-  if (config_.lidar_robust_kernel == RobustKernel::kHuber) loss = std::make_unique<ceres::HuberLoss>(config_.lidar_robust_width);
-  if (config_.lidar_robust_kernel == RobustKernel::kCauchy) loss = std::make_unique<ceres::CauchyLoss>(config_.lidar_robust_width);
-  addFactor(FactorKind::kLidar, makeLidarMapFactor(m.T_W_L, info), {cur.pose, T_B_L_}, std::move(loss));
+  addFactor(FactorKind::kLidar, makeLidarMapFactor(m.T_W_L, m.information / config_.lidar_covariance_scale),
+            {cur.pose, T_B_L_}, lidarLoss());
   return true;
 }
 

@@ -8,11 +8,41 @@
 namespace lion {
 namespace {
 
-struct LidarRelativePoseResidual {
-  LidarRelativePoseResidual(const Pose& T_meas, const Mat6& sqrt_info)
+/// The measured pose and the whitening of both lidar factors: residual = S [Log(dR); dt]
+/// with dT = T_meas^-1 T_pred.
+struct PoseErrorWhitening {
+  PoseErrorWhitening(const Pose& T_meas, const Mat6& sqrt_info)
       : q_meas_inv(Quat(T_meas.linear()).normalized().conjugate()),
         t_meas(T_meas.translation()),
         sqrt_info(sqrt_info) {}
+
+  template <typename T>
+  void residual(const Eigen::Quaternion<T>& q_pred, const Eigen::Matrix<T, 3, 1>& t_pred, T* residual) const {
+    using Q = Eigen::Quaternion<T>;
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const Q q_m_inv = q_meas_inv.cast<T>();
+    const Q q_err = q_m_inv * q_pred;
+    const V3 t_err = q_m_inv * (t_pred - t_meas.cast<T>());
+
+    T q_wxyz[4] = {q_err.w(), q_err.x(), q_err.y(), q_err.z()};
+    if (q_wxyz[0] < T(0)) {
+      for (T& c : q_wxyz) c = -c;
+    }
+    Eigen::Matrix<T, 6, 1> e;
+    ceres::QuaternionToAngleAxis(q_wxyz, e.data());
+    e.template tail<3>() = t_err;
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residual);
+    r = sqrt_info.cast<T>() * e;
+  }
+
+  Quat q_meas_inv;
+  Vec3 t_meas;
+  Mat6 sqrt_info;
+};
+
+/// Relative: T_pred = T_Li_Lj = T_B_L^-1 T_W_Bi^-1 T_W_Bj T_B_L.
+struct LidarRelativePoseResidual {
+  LidarRelativePoseResidual(const Pose& T_meas, const Mat6& sqrt_info) : whitening(T_meas, sqrt_info) {}
 
   template <typename T>
   bool operator()(const T* pose_i, const T* pose_j, const T* ext, T* residual) const {
@@ -29,34 +59,16 @@ struct LidarRelativePoseResidual {
     const Q q_e_inv = q_e.conjugate();
     const Q q_pred = q_e_inv * q_ij * q_e;
     const V3 t_pred = q_e_inv * (q_ij * t_e + t_ij - t_e);
-    // dT = T_meas^-1 T_pred.
-    const Q q_m_inv = q_meas_inv.cast<T>();
-    const Q q_err = q_m_inv * q_pred;
-    const V3 t_err = q_m_inv * (t_pred - t_meas.cast<T>());
-
-    T q_wxyz[4] = {q_err.w(), q_err.x(), q_err.y(), q_err.z()};
-    if (q_wxyz[0] < T(0)) {
-      for (T& c : q_wxyz) c = -c;
-    }
-    Eigen::Matrix<T, 6, 1> e;
-    ceres::QuaternionToAngleAxis(q_wxyz, e.data());
-    e.template tail<3>() = t_err;
-    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residual);
-    r = sqrt_info.cast<T>() * e;
+    whitening.residual(q_pred, t_pred, residual);
     return true;
   }
 
-  Quat q_meas_inv;
-  Vec3 t_meas;
-  Mat6 sqrt_info;
+  PoseErrorWhitening whitening;
 };
 
-/// The same error for an absolute lidar pose: T_pred = T_W_Bj T_B_L.
+/// Absolute (map): T_pred = T_W_Lj = T_W_Bj T_B_L.
 struct LidarMapPoseResidual {
-  LidarMapPoseResidual(const Pose& T_meas, const Mat6& sqrt_info)
-      : q_meas_inv(Quat(T_meas.linear()).normalized().conjugate()),
-        t_meas(T_meas.translation()),
-        sqrt_info(sqrt_info) {}
+  LidarMapPoseResidual(const Pose& T_meas, const Mat6& sqrt_info) : whitening(T_meas, sqrt_info) {}
 
   template <typename T>
   bool operator()(const T* pose_j, const T* ext, T* residual) const {
@@ -64,27 +76,13 @@ struct LidarMapPoseResidual {
     using V3 = Eigen::Matrix<T, 3, 1>;
     const Eigen::Map<const Q> q_j(pose_j), q_e(ext);
     const Eigen::Map<const V3> t_j(pose_j + 4), t_e(ext + 4);
-    // T_W_Lj = T_W_Bj T_B_L; dT = T_meas^-1 T_W_Lj.
     const Q q_pred = q_j * q_e;
     const V3 t_pred = q_j * t_e + t_j;
-    const Q q_m_inv = q_meas_inv.cast<T>();
-    const Q q_err = q_m_inv * q_pred;
-    const V3 t_err = q_m_inv * (t_pred - t_meas.cast<T>());
-    T q_wxyz[4] = {q_err.w(), q_err.x(), q_err.y(), q_err.z()};
-    if (q_wxyz[0] < T(0)) {
-      for (T& c : q_wxyz) c = -c;
-    }
-    Eigen::Matrix<T, 6, 1> e;
-    ceres::QuaternionToAngleAxis(q_wxyz, e.data());
-    e.template tail<3>() = t_err;
-    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residual);
-    r = sqrt_info.cast<T>() * e;
+    whitening.residual(q_pred, t_pred, residual);
     return true;
   }
 
-  Quat q_meas_inv;
-  Vec3 t_meas;
-  Mat6 sqrt_info;
+  PoseErrorWhitening whitening;
 };
 
 }  // namespace

@@ -16,10 +16,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-/// Observability of a preprocessed scan (its own frame), both variants: the configured
-/// metric in kappa / eigen*, the Schur complement in kappa_schur.
-void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, ObservabilityOutput& obs) {
-  const ObservabilityResult o = computeObservability(cloud, oc);
+/// An observability result into the output: the configured metric in kappa / eigen*, both
+/// variants (kappa_schur: the Schur complement, from the same A).
+void setObservability(const ObservabilityResult& o, ObservabilityConfig oc, ObservabilityOutput& obs) {
   oc.metric = (oc.metric == ObservabilityMetric::kPaper) ? ObservabilityMetric::kSchur : ObservabilityMetric::kPaper;
   const ObservabilityResult o2 = observabilityFromInformation(o.A, o.num_points, oc);  // same A, other metric
   obs.kappa = o.kappa;
@@ -27,22 +26,22 @@ void fillObservability(const PreprocessedCloud& cloud, ObservabilityConfig oc, O
   obs.eigenvectors = o.eigenvectors;
   obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
   obs.degenerate = o.degenerate;
+}
+
+/// Observability of a preprocessed scan (its own frame).
+void fillObservability(const PreprocessedCloud& cloud, const ObservabilityConfig& oc, ObservabilityOutput& obs) {
+  const ObservabilityResult o = computeObservability(cloud, oc);
+  setObservability(o, oc, obs);
   obs.kappa_scan = o.kappa;
 }
 
 /// Scan-to-map: the front-end's observability from the map correspondences at the match;
 /// the scan's own kappa stays in kappa_scan.
 void fillMapObservability(const PreprocessedCloud& cloud, const LocalMap& map, const Gicp& gicp, const Pose& T_W_L,
-                          ObservabilityConfig oc, ObservabilityOutput& obs) {
+                          const ObservabilityConfig& oc, ObservabilityOutput& obs) {
   const std::vector<GicpCorrespondence> matches = gicp.correspondences(map, cloud, T_W_L);
   const ObservabilityResult o = computeMapObservability(cloud, map, matches, T_W_L, oc);
-  oc.metric = (oc.metric == ObservabilityMetric::kPaper) ? ObservabilityMetric::kSchur : ObservabilityMetric::kPaper;
-  const ObservabilityResult o2 = observabilityFromInformation(o.A, o.num_points, oc);
-  obs.kappa = o.kappa;
-  obs.eigenvalues = o.eigenvalues;
-  obs.eigenvectors = o.eigenvectors;
-  obs.kappa_schur = o.schur ? o.kappa : o2.kappa;
-  obs.degenerate = o.degenerate;
+  setObservability(o, oc, obs);
   obs.kappa_map = o.kappa;
 }
 

@@ -105,6 +105,8 @@ class FixedLagSmoother {
   bool addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t);
   /// Long-baseline lidar factors into `cur`; counts them in res.links_added / links_ignored.
   void addLinkFactors(const std::vector<LidarLink>& links, Keyframe& cur, SmootherResult& res);
+  /// The robust kernel of the lidar factors (smoother.lidar_robust_kernel; null: none).
+  std::unique_ptr<ceres::LossFunction> lidarLoss() const;
   /// The scan-to-map factor on `cur`; false (ignored, warned) when not finite or symmetric.
   bool addLidarMapFactor(const LidarMapMeasurement& m, Keyframe& cur);
   /// The wheel velocity factor on `cur`, unless not finite (warning).
