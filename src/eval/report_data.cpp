@@ -8,6 +8,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "lion/eval/report_svg.h"
+#include "lion/io/point_cloud_file.h"
 #include "lion/config/lion_config.h"
 #include "lion/eval/association.h"
 #include "lion/eval/eval_error.h"
@@ -48,7 +50,22 @@ std::vector<fs::path> findMethodDirs(const fs::path& dir) {
   return out;
 }
 
-ReportMethod loadMethod(const fs::path& dir, const Trajectory& gt, const EvalConfig& config) {
+/// map.pcd or map.ply of a method directory, every stride-th point up to max_points.
+std::vector<Vec3> loadMap(const fs::path& dir, std::size_t max_points) {
+  std::vector<Vec3> out;
+  for (const char* name : {"map.pcd", "map.ply"}) {
+    if (!isFile(dir / name)) continue;
+    const LidarScan cloud = readPointCloudFile((dir / name).string());
+    for (std::size_t i : svg::decimateStride(cloud.points.size(), max_points)) {
+      out.push_back(cloud.points[i].p_L.cast<double>());
+    }
+    break;
+  }
+  return out;
+}
+
+ReportMethod loadMethod(const fs::path& dir, const Trajectory& gt, const ReportOptions& options) {
+  const EvalConfig& config = options.eval;
   ReportMethod m;
   m.name = dir.filename().string();
   m.dir = dir.string();
@@ -64,6 +81,7 @@ ReportMethod loadMethod(const fs::path& dir, const Trajectory& gt, const EvalCon
   if (isFile(dir / "observability.csv")) m.observability = readObservabilityCsv((dir / "observability.csv").string());
   if (isFile(dir / "extrinsics.csv")) m.extrinsics = readExtrinsicsCsv((dir / "extrinsics.csv").string());
   if (isFile(dir / "switches.csv")) m.switches = readSwitchesCsv((dir / "switches.csv").string());
+  m.map_points = loadMap(dir, options.max_map_points);
   return m;
 }
 
@@ -114,7 +132,7 @@ ReportData loadReportData(const std::string& dir_name, const ReportOptions& opti
 
   for (const fs::path& mdir : findMethodDirs(dir)) {
     try {
-      data.methods.push_back(loadMethod(mdir, data.ground_truth, options.eval));
+      data.methods.push_back(loadMethod(mdir, data.ground_truth, options));
     } catch (const std::exception& e) {
       const std::string w = "method '" + mdir.filename().string() + "' skipped: " + e.what();
       spdlog::warn("lion report: {}", w);

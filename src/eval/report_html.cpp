@@ -137,6 +137,40 @@ std::string trajectoryFigure(const ReportData& data, const ReportOptions& option
   return plotBox(plot);
 }
 
+/// Top view of each method's map (map.pcd) with its trajectory as estimated (in the map's W).
+std::string mapFigures(const ReportData& data, const ReportOptions& options) {
+  std::string out;
+  for (std::size_t i = 0; i < data.methods.size(); ++i) {
+    const ReportMethod& m = data.methods[i];
+    if (m.map_points.empty()) continue;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    std::vector<double> mx, my;
+    for (const Vec3& p : m.map_points) {
+      mx.push_back(p.x());
+      my.push_back(p.y());
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    }
+    const double aspect = (y1 - y0 + 1e-9) / (x1 - x0 + 1e-9);
+    const int height = static_cast<int>(std::clamp(84.0 + 1.15 * 1040.0 * aspect, 300.0, 760.0));
+    svg::Plot plot("fig-map-" + std::to_string(i), 1120, height);
+    plot.setTitle("map: " + m.name + " (" + std::to_string(m.map_points.size()) + " points shown)");
+    plot.setXLabel("x [m]");
+    plot.setYLabel("y [m]");
+    plot.setEqualAspect(true);
+    svg::Style dot = solid("#7a7a7a", 1.6);
+    dot.opacity = 0.6;
+    plot.points(mx, my, dot);
+    std::vector<double> xs, ys;
+    for (std::size_t k : svg::decimateStride(m.odometry.size(), options.max_points)) {
+      xs.push_back(m.odometry[k].T.translation().x());
+      ys.push_back(m.odometry[k].T.translation().y());
+    }
+    plot.line(m.name, xs, ys, solid(methodColor(i), methodWidth(i)));
+    out += plotBox(plot);
+  }
+  return out;
+}
+
 std::string extrinsicsFigures(const ReportData& data, const ReportOptions& options, double t0) {
   std::string body;
   for (std::size_t i = 0; i < data.methods.size(); ++i) {
@@ -379,6 +413,12 @@ std::string renderReportHtml(const ReportData& data, const ReportOptions& option
   os << figure("x-y trajectories (Fig. 7)", trajectoryFigure(data, options, t0),
                "Top view, equal axis scale. The ground truth dashed, each method re-expressed at its first pose; the "
                "white circle is the start.");
+  const std::string maps = mapFigures(data, options);
+  if (!maps.empty()) {
+    os << figure("Maps (top view)", maps,
+                 "The map each method wrote (map.pcd in its directory, from lion run --map): the voxelized keyframe "
+                 "points in the estimator's W, grey, with the method's trajectory as estimated (not re-expressed).");
+  }
   os << figure("Extrinsic calibration (Fig. 8)", extrinsicsFigures(data, options, t0),
                "Online estimate of the lidar-to-IMU translation (T_B_L) per keyframe, solid, against the true value from "
                "the calibration, dashed.");

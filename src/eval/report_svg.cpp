@@ -214,6 +214,9 @@ void Plot::hline(double y, const Style& style, const std::string& label) { hline
 void Plot::marker(double x, double y, const Style& style, const std::string& tooltip) {
   markers_.push_back({x, y, style, tooltip});
 }
+void Plot::points(const std::vector<double>& x, const std::vector<double>& y, const Style& style) {
+  scatters_.push_back({x, y, style});
+}
 void Plot::arrow(double x0, double y0, double x1, double y1, const Style& style, const std::string& tooltip) {
   arrows_.push_back({x0, y0, x1, y1, style, tooltip});
 }
@@ -233,6 +236,11 @@ Plot::Ranges Plot::ranges() const {
     }
   }
   for (const Marker& m : markers_) ex.add(m.x), ey.add(m.y);
+  for (const Scatter& s : scatters_) {
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) ex.add(s.x[i]), ey.add(s.y[i]);
+    }
+  }
   for (const Arrow& a : arrows_) ex.add(a.x0), ex.add(a.x1), ey.add(a.y0), ey.add(a.y1);
   for (const Label& l : labels_) ex.add(l.x), ey.add(l.y);
   for (const Ref& r : vlines_) ex.add(r.v);
@@ -339,6 +347,13 @@ std::string Plot::render() const {
   for (const Ref& v : vlines_) {
     os << "<line x1=\"" << px(sx.map(v.v)) << "\" y1=\"" << T << "\" x2=\"" << px(sx.map(v.v)) << "\" y2=\"" << B
        << "\" " << strokeAttrs(v.style) << ">" << titleElement(v.label) << "</line>\n";
+  }
+  for (const Scatter& s : scatters_) {  // under the curves
+    std::string d;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) d += 'M' + px(sx.map(s.x[i])) + ' ' + px(sy.map(s.y[i])) + "h0";
+    }
+    if (!d.empty()) os << "<path d=\"" << d << "\" " << strokeAttrs(s.style) << " stroke-linecap=\"round\"/>\n";
   }
   for (const Curve& c : curves_) {
     std::string d;

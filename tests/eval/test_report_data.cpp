@@ -10,6 +10,7 @@
 
 #include "fixtures.h"
 #include "lion/eval/report.h"
+#include "lion/io/point_cloud_file.h"
 #include "report_fixture.h"
 
 namespace lion {
@@ -132,6 +133,31 @@ TEST_F(ReportLoad, OptionalFilesMayBeAbsent) {
   EXPECT_NE(html.find("No method wrote an observability.csv"), std::string::npos);
   EXPECT_NE(html.find("No method wrote an extrinsics.csv"), std::string::npos);
   EXPECT_EQ(html.find("Source switches"), std::string::npos);
+  EXPECT_EQ(html.find("Maps (top view)"), std::string::npos);
+}
+
+TEST_F(ReportLoad, DrawsTheTopViewOfAMethodsMap) {
+  testing::writeReportFixture(dir_);
+  LidarScan map;
+  for (int i = 0; i < 500; ++i) {  // two walls along the path, 1 m apart
+    LidarPoint p;
+    p.p_L = Eigen::Vector3f(0.2f * static_cast<float>(i / 2), (i % 2) ? 1.0f : -1.0f, 0.5f);
+    map.points.push_back(p);
+  }
+  writePointCloudFile((dir_ / "lion" / "map.pcd").string(), map, PointCloudFileFormat::kPcdBinary);
+  ReportOptions options;
+  options.max_map_points = 100;
+  const ReportData data = loadReportData(dir(), options);
+  ASSERT_EQ(data.methods.front().name, "lion");
+  ASSERT_LE(data.methods.front().map_points.size(), 100u);  // decimated by stride
+  ASSERT_GE(data.methods.front().map_points.size(), 50u);
+  EXPECT_NEAR(std::abs(data.methods.front().map_points[1].y()), 1.0, 1e-6);
+  EXPECT_TRUE(data.methods[1].map_points.empty());  // alpha has none
+  const std::string html = renderReportHtml(data, options);
+  EXPECT_NE(html.find("Maps (top view)"), std::string::npos);
+  EXPECT_NE(html.find("map: lion (" + std::to_string(data.methods.front().map_points.size()) + " points shown)"),
+            std::string::npos);
+  EXPECT_EQ(html.find("map: alpha"), std::string::npos);
 }
 
 TEST_F(ReportLoad, ClearErrors) {

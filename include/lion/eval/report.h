@@ -59,6 +59,9 @@ struct ReportMethod {
   std::vector<ObservabilitySample> observability;  ///< empty without observability.csv
   std::vector<ExtrinsicSample> extrinsics;         ///< empty without extrinsics.csv
   std::vector<SwitchEvent> switches;               ///< empty without switches.csv
+  /// The run's map in W from map.pcd (or map.ply) in the method's directory (`lion run
+  /// --map`), decimated to ReportOptions::max_map_points; empty without one.
+  std::vector<Vec3> map_points;
 };
 
 struct ReportOptions {
@@ -67,6 +70,7 @@ struct ReportOptions {
   std::optional<double> kappa_threshold;  ///< overrides the calibration's observability.kappa_threshold
   EvalConfig eval;
   std::size_t max_points = 2000;  ///< per plotted curve (longer series are decimated)
+  std::size_t max_map_points = 30000;  ///< per map top view
   std::string title = "LION report";
 };
 

@@ -75,6 +75,8 @@ class Plot {
   void vline(double x, const Style& style, const std::string& tooltip);
   void hline(double y, const Style& style, const std::string& label);
   void marker(double x, double y, const Style& style, const std::string& tooltip);
+  /// A scatter of dots of diameter style.width (one SVG path: cheap for many points).
+  void points(const std::vector<double>& x, const std::vector<double>& y, const Style& style);
   void arrow(double x0, double y0, double x1, double y1, const Style& style, const std::string& tooltip);
   /// Text at a data position (left-aligned).
   void text(double x, double y, const std::string& text, const std::string& color);
@@ -110,6 +112,10 @@ class Plot {
     Style style;
     std::string tooltip;
   };
+  struct Scatter {
+    std::vector<double> x, y;
+    Style style;
+  };
   struct Arrow {
     double x0, y0, x1, y1;
     Style style;
@@ -134,6 +140,7 @@ class Plot {
   double fx0_ = 0.0, fx1_ = 1.0, fy0_ = 0.0, fy1_ = 1.0;
   std::vector<Curve> curves_;
   std::vector<Ref> vlines_, hlines_;
+  std::vector<Scatter> scatters_;
   std::vector<Marker> markers_;
   std::vector<Arrow> arrows_;
   std::vector<Label> labels_;
