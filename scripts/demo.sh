@@ -17,7 +17,9 @@ BAG=$(ls "$OUT"/sim/*.bag | head -n1)
 for method in lion wio scan-to-scan hero; do
   echo
   echo "== lion run --method $method =="
-  "$LION" run "$BAG" --config "$OUT/sim/calibration.yaml" --method "$method" --out "$OUT/$method"
+  map_args=()
+  [ "$method" = lion ] && map_args=(--map "$OUT/lion/map.pcd")   # the report draws its top view
+  "$LION" run "$BAG" --config "$OUT/sim/calibration.yaml" --method "$method" --out "$OUT/$method" "${map_args[@]}"
 done
 echo
 printf "%-14s %10s %8s %9s %12s %9s\n" method "t(m)" "t(%)" "R(rad)" "final(m)" "ATE(m)"
@@ -34,5 +36,5 @@ PY
 done
 echo
 "$LION" report "$OUT" --out "$OUT/report.html" >/dev/null
-echo "outputs: $OUT/ (sim/: bag, groundtruth.tum, calibration.yaml, world.svg; <method>/: odometry.tum, keyframes.tum, observability.csv, extrinsics.csv, health.csv, switches.csv (hero), eval.json)"
+echo "outputs: $OUT/ (sim/: bag, groundtruth.tum, calibration.yaml, world.svg; <method>/: odometry.tum, keyframes.tum, observability.csv, extrinsics.csv, health.csv, switches.csv (hero), eval.json; lion/map.pcd)"
 echo "report:  $(cd "$OUT" && pwd)/report.html"
