@@ -62,6 +62,14 @@ void printSummary(const lion::BagSummary& s, const lion::LionConfig& config) {
     std::cout << "  time unit:  " << lion::toString(t.layout.time_unit) << "\n";
     std::cout << "  points:     " << t.first_cloud_points << " in the first message\n";
     std::cout << "  summary:    " << t.layout.describe() << "\n";
+    if (t.layout.time_source == lion::PointTimeSource::kNone) {
+      std::cout << "  no per-point time: the cloud is used as it is (right if the driver or dataset already "
+                   "motion-compensated it); lidar.derive_time_from_azimuth: true derives the times from the "
+                   "azimuth of a spinning sweep\n";
+    } else if (t.layout.time_source == lion::PointTimeSource::kAzimuth) {
+      std::cout << "  no per-point time: times derived from the azimuth (lidar.derive_time_from_azimuth: true); "
+                   "set it false if the clouds are already motion-compensated\n";
+    }
   }
 }
 

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <vector>
 
 #include "command.h"
 #include "lion/config/lion_config.h"
+#include "lion/estimator/run_verdict.h"
 #include "lion/io/bag_reader.h"
 #include "lion/io/point_cloud_file.h"
 #include "lion/lidar/voxel_map_accumulator.h"
@@ -67,8 +69,47 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
     }
     std::printf("\n");
   }
+  std::printf("  registration: %zu at the first try, %zu after a retry, %zu failed\n", s.gicp_first_try,
+              s.gicp_recovered, s.gicp_failed);
+  if (s.lidar_period > 0.0) {
+    std::printf("  lidar: %.2f Hz learned from the stream, %zu gaps\n", 1.0 / s.lidar_period, s.lidar_gaps);
+  }
+  if (s.scans_dropped_no_imu > 0) std::printf("  scans dropped without IMU data: %zu\n", s.scans_dropped_no_imu);
+  std::printf("  without a lidar factor: longest %.2f s; fastest keyframe %.1f m/s\n", s.health.longest_without_lidar,
+              s.health.max_speed);
   std::printf("  final health: %s%s\n", lion::toString(s.final_state),
               s.moving_start ? " (initialized while moving: best-effort gravity)" : "");
+}
+
+void printVerdict(const lion::EstimatorSummary& s, const lion::HealthConfig& health) {
+  std::printf("  verdict: %s\n", lion::judgeRun(s, health).text.c_str());
+}
+
+/// Stops at once when the bag lacks a sensor the method cannot run without, naming the topic.
+void checkSensors(const lion::BagReader& reader, lion::PipelineMethod method, const lion::LionConfig& config) {
+  using Kind = lion::SensorMessage::Kind;
+  struct Need {
+    Kind kind;
+    const char* sensor;
+    const std::string* topic;
+    const char* key;
+  };
+  const Need imu{Kind::kImu, "IMU", &config.imu.topic, "imu.topic"};
+  const Need lidar{Kind::kLidar, "lidar", &config.lidar.topic, "lidar.topic"};
+  const Need wheel{Kind::kWheel, "wheel odometry", &config.wheel.topic, "wheel.topic"};
+  const bool needs_imu = method != lion::PipelineMethod::kScanToScan;
+  const bool needs_lidar = method == lion::PipelineMethod::kLion || method == lion::PipelineMethod::kScanToScan;
+  const bool needs_wheel = method == lion::PipelineMethod::kWio;
+  for (const Need* need : {needs_imu ? &imu : nullptr, needs_lidar ? &lidar : nullptr, needs_wheel ? &wheel : nullptr}) {
+    if (!need) continue;
+    const Need& n = *need;
+    if (reader.hasSensor(n.kind)) continue;
+    std::string msg = std::string("the bag has no ") + n.sensor + " topic '" + *n.topic + "' (" + n.key +
+                      "): --method " + lion::toString(method) + " needs it";
+    if (n.kind == Kind::kImu && method == lion::PipelineMethod::kLion) msg += "; --method scan-to-scan runs without an IMU";
+    msg += " (lion info BAG lists the topics)";
+    throw lion::cli::CommandFailure(msg);
+  }
 }
 
 void printWioSummary(const lion::PipelineSummary& s, double span, double wall) {
@@ -96,6 +137,7 @@ void run(const RunOptions& o) {
   const lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   const lion::PipelineMethod method = lion::parsePipelineMethod(o.method);
   lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));
+  checkSensors(reader, method, config);
   if (!o.map_file.empty() && method != lion::PipelineMethod::kLion && method != lion::PipelineMethod::kHero) {
     throw lion::cli::CommandFailure("--map needs LION's keyframes: --method lion or hero");
   }
@@ -131,6 +173,7 @@ void run(const RunOptions& o) {
   if (s.supervisor) printSupervisorSummary(s);
   std::printf("  outputs in %s: %s\n", o.out.c_str(), writer.fileList().c_str());
   if (map) std::printf("  map: %s (%zu points, %.2f m voxels)\n", o.map_file.c_str(), map->numVoxels(), o.map_voxel);
+  if (s.estimator) printVerdict(*s.estimator, config.health);
   if (!s.failure.empty()) throw lion::cli::CommandFailure(s.failure);
 }
 

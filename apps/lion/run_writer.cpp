@@ -15,13 +15,23 @@ std::string csvField(std::string s) {
   }
   return s;
 }
+/// What the rows of odometry.tum are, per method.
+const char* odometryRate(PipelineMethod method) {
+  switch (method) {
+    case PipelineMethod::kLion: return "IMU rate, propagated from the latest smoothed keyframe";
+    case PipelineMethod::kScanToScan: return "scan rate, one pose per scan end";
+    case PipelineMethod::kWio: return "IMU rate";
+    case PipelineMethod::kHero: return "IMU rate, the supervisor's active source";
+  }
+  return "";
+}
 }  // namespace
 
 RunWriter::RunWriter(const std::string& dir, PipelineMethod method) : dir_(dir), method_(method) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
-  odometry_ = open("odometry.tum", "# t tx ty tz qx qy qz qw  (IMU body B in W, IMU rate)");
+  odometry_ = open("odometry.tum", std::string("# t tx ty tz qx qy qz qw  (IMU body B in W, ") + odometryRate(method) + ")");
   if (emitsSwitches(method)) switches_ = open("switches.csv", "t,from,to,reason");
   if (!emitsKeyframes(method)) return;
   keyframes_ = open("keyframes.tum", "# t tx ty tz qx qy qz qw  (smoothed keyframes, IMU body B in W)");

@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <string>
+
 #include "estimator_impl.h"
 #include "lion/imu/imu_limits.h"
 #include "lion/imu/imu_noise_config.h"
@@ -29,15 +32,19 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       g_W(0.0, 0.0, -c.imu.gravity),
       // A gap is an interval much longer than the nominal period (but at least 50 ms / 0.25 s).
       imu_guard("IMU", ImuGapRule::fromConfig(c.imu).max_interval),
-      lidar_guard("lidar", std::max(0.25, 2.5 / c.lidar.rate)),
+      // The lidar's period is learned from the stream (a 2 Hz lidar is not one long gap).
+      lidar_guard(StreamGuard::learning("lidar", 0.25, 2.5)),
       wheel_guard("wheel", 0.5),
       gicp(c.gicp),
+      registration(c.registration, c.gicp.max_correspondence_distance),
       lidar_acceptance(c.lidar_acceptance, c.degeneracy),
       standstill(c.zero_velocity, c.smoother.lidar_covariance_scale),
       wheel_aiding(c.wheel_factor, c.wheel.T_B_wheel.toPose(), c.wheel.speed_scale),
       long_baseline(c.long_baseline, c.lidar.rate, c.smoother.window),
       T_B_L(c.extrinsics.T_B_L.toPose()),
-      propagator(propagatorOptions(c)) {
+      propagator(propagatorOptions(c)),
+      monitor(c.health),
+      health_log(kNumHealthEvents, LogLimiter(3, 10.0)) {
   imu_noise = imuNoiseFromConfig(c.imu);
   if (m == EstimatorMethod::kScanToScan) scan_to_scan = std::make_unique<ScanToScanOdometry>(config);
   if (m == EstimatorMethod::kLion && config.frontend.registration == FrontendRegistration::kScanToMap) {
@@ -56,6 +63,8 @@ Estimator::~Estimator() = default;
 void Estimator::addImu(const ImuSample& s) {
   Impl& d = *impl_;
   if (d.imu_guard.check(s.t, isFinite(s)) != InputVerdict::kAccept) return;
+  if (d.summary.imu_samples == 0 && d.summary.scans == 0) d.summary.data_start = s.t;
+  d.summary.data_end = std::max(d.summary.data_end, s.t);
   if (ImuSaturationRule::fromConfig(d.config.imu).saturated(s)) {
     d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuSaturated);
   }
@@ -75,10 +84,20 @@ void Estimator::addLidar(const LidarScan& scan) {
   const bool valid = !scan.points.empty();
   const InputVerdict v = d.lidar_guard.check(scan.stamp, valid);
   if (v != InputVerdict::kAccept) {
-    if (v == InputVerdict::kInvalid) d.updateHealth(scan.stamp, HealthState::kWarn, HealthEvent::kEmptyLidarScan);
+    // An empty scan is a WARN, unless the estimate is already dead reckoning (an ERROR that stays).
+    const bool dead_reckoning = d.initialized && d.monitor.deadReckoning(scan.stamp);
+    if (v == InputVerdict::kInvalid && !dead_reckoning) {
+      d.updateHealth(scan.stamp, HealthState::kWarn, HealthEvent::kEmptyLidarScan);
+    }
     return;
   }
   ++d.summary.scans;
+  if (d.summary.scans == 1 && d.summary.imu_samples == 0) d.summary.data_start = scan.stamp;
+  d.summary.data_end = std::max(d.summary.data_end, scan.stamp);
+  if (d.summary.no_imu) {
+    ++d.summary.scans_dropped_no_imu;
+    return;  // LION without IMU: reported once, nothing to estimate
+  }
   d.pending_scans.push_back({scan, d.lidar_guard.stats().in_gap, scanEndTime(scan)});
   // Bound the queue: with no IMU coming, scans must not pile up.
   if (d.pending_scans.size() > 50) {
@@ -87,12 +106,30 @@ void Estimator::addLidar(const LidarScan& scan) {
         spdlog::warn("no IMU data after 50 scans: scan-to-scan runs without IMU (constant-velocity guess)");
       }
       d.scan_to_scan->runWithoutImu();
+    } else if (d.summary.imu_samples == 0) {
+      // LION cannot run without the IMU: say so once and stop.
+      spdlog::error("no IMU data after {} lidar scans: LION needs the IMU on imu.topic ('{}'); its scans are dropped "
+                    "(--method scan-to-scan runs without an IMU)",
+                    d.pending_scans.size(), d.config.imu.topic);
+      d.summary.no_imu = true;
+      d.summary.scans_dropped_no_imu += d.pending_scans.size();
+      d.pending_scans.clear();
+      d.updateHealth(scan.stamp, HealthState::kError, HealthEvent::kNoImu);
+      return;
     } else {
-      spdlog::warn("lidar scan at t={:.3f} dropped: IMU data does not reach it (IMU latest t={:.3f})",
-                   d.pending_scans.front().scan.stamp, d.imu.latestTime());
+      ++d.summary.scans_dropped_no_imu;
+      if (d.no_imu_log.allow(scan.stamp)) {
+        spdlog::warn("lidar scan at t={:.3f} dropped: the IMU data ends at t={:.3f} and does not reach it{}",
+                     d.pending_scans.front().scan.stamp, d.imu.latestTime(), d.no_imu_log.suppressedNote());
+      }
       d.pending_scans.pop_front();
       d.updateHealth(scan.stamp, HealthState::kError, HealthEvent::kImuBehindLidar);
     }
+  }
+  if (d.initialized && d.method == EstimatorMethod::kLion && d.monitor.starving(scan.stamp)) {
+    d.updateHealth(scan.stamp, HealthState::kError, HealthEvent::kKeyframeStarvation,
+                   fmt::format("no keyframe for more than {:.1f} s (health.max_keyframe_interval)",
+                               d.config.health.max_keyframe_interval));
   }
   d.processReadyScans(false);
 }
@@ -110,6 +147,7 @@ void Estimator::finish() {
   Impl& d = *impl_;
   if (d.scan_to_scan && d.imu.empty() && !d.pending_scans.empty()) d.scan_to_scan->runWithoutImu();
   d.processReadyScans(true);
+  if (d.summary.data_end > d.summary.data_start) d.monitor.finish(d.summary.data_end);
   d.summary.final_state = d.health.state;
 }
 
@@ -125,6 +163,9 @@ EstimatorSummary Estimator::summary() const {
   s.T_B_L_sigma = impl_->T_B_L_sigma;
   if (impl_->local_map) s.map_points = impl_->local_map->size();
   s.extrinsic_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_online;
+  s.health = impl_->monitor.totals();
+  s.lidar_gaps = impl_->lidar_guard.stats().gaps;
+  s.lidar_period = impl_->lidar_guard.stats().period;
   return s;
 }
 
@@ -149,7 +190,10 @@ void Estimator::Impl::updateHealth(double t, HealthState state, HealthEvent even
   health.event = event;
   health.lidar_rejection = rejection;
   health.reason = std::move(reason);
-  if (changed && state != HealthState::kOk) spdlog::warn("health {} at t={:.3f}: {}", toString(state), t, health.reason);
+  if (changed && state != HealthState::kOk) {
+    LogLimiter& lim = health_log[static_cast<std::size_t>(event)];
+    if (lim.allow(t)) spdlog::warn("health {} at t={:.3f}: {}{}", toString(state), t, health.reason, lim.suppressedNote());
+  }
   if (changed && callbacks.on_health) callbacks.on_health(health);
 }
 

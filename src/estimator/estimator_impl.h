@@ -12,11 +12,14 @@
 
 #include "imu_prediction.h"
 #include "lion/backend/fixed_lag_smoother.h"
+#include "lion/core/log_limiter.h"
 #include "lion/estimator/estimator.h"
+#include "lion/estimator/health_monitor.h"
 #include "lion/estimator/imu_buffer.h"
 #include "lion/estimator/input_guard.h"
 #include "lion/estimator/lidar_acceptance.h"
 #include "lion/estimator/long_baseline_links.h"
+#include "lion/estimator/robust_registration.h"
 #include "lion/estimator/standstill.h"
 #include "lion/estimator/wheel_aiding.h"
 #include "lion/imu/imu_propagator.h"
@@ -90,6 +93,7 @@ struct Estimator::Impl {
   // ---- LION: the keyframe chain and its components
   std::unique_ptr<FixedLagSmoother> smoother;
   Gicp gicp;
+  RobustRegistration registration;       ///< adaptive threshold and retries around gicp
   LidarAcceptance lidar_acceptance;
   StandstillDetector standstill;
   WheelAiding wheel_aiding;
@@ -113,6 +117,10 @@ struct Estimator::Impl {
 
   // ---- health / stats
   HealthOutput health;
+  HealthMonitor monitor;                 ///< dead reckoning, keyframe starvation, implausible motion
+  /// Rate limits of the repeated messages: per health event, and the estimator's own.
+  std::vector<LogLimiter> health_log;
+  LogLimiter imu_gap_log, no_imu_log, smoother_log, map_log;
   EstimatorSummary summary;
   double frontend_ms_sum = 0.0, backend_ms_sum = 0.0;
 
@@ -122,7 +130,7 @@ struct Estimator::Impl {
   void processReadyScans(bool flush);
   void processScan(const LidarScan& scan, double t_end, bool after_gap);
   void startFirstKeyframe(const LidarScan& scan, double t_end);
-  void predict(ScanFrame& f) const;
+  void predict(ScanFrame& f);
   void preprocess(ScanFrame& f) const;
   void measureLidar(ScanFrame& f);
   void observe(ScanFrame& f) const;
@@ -142,6 +150,11 @@ struct Estimator::Impl {
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).
   void startWindow(const NavState& x, const ImuBias& bias);
+  /// The keyframe's motion and dead-reckoning checks (HealthMonitor): the health event
+  /// they raise, if any (kDeadReckoning, kImplausibleMotion), with its detail.
+  bool checkRunHealth(double t, bool lidar_used, const Vec3& v_W);
+  /// Counts a registration's outcome into the summary.
+  void countRegistration(RegistrationOutcome o);
   // estimator_scan_to_scan.cpp
   void processScanToScan(const LidarScan& scan, double t_end);
   // estimator_output.cpp

@@ -21,6 +21,7 @@ void Estimator::Impl::tryInitialize() {
     return;
   }
   moving_start = !r.is_static;
+  summary.init_large_gyro_mean = r.large_gyro_mean;
   if (moving_start) {
     spdlog::warn("LION started while moving ({}): best-effort gravity estimate, zero initial velocity assumed",
                  r.message);
@@ -32,6 +33,7 @@ void Estimator::Impl::tryInitialize() {
   init.bias.gyro = r.bias.gyro;
   init.bias.acc = Vec3::Zero();
   initialized = true;
+  monitor.start(init.t);
   imu.dropBefore(init.t);
   if (method == EstimatorMethod::kLion) {
     smoother = std::make_unique<FixedLagSmoother>(config.smoother, config.extrinsics, g_W);
@@ -41,8 +43,9 @@ void Estimator::Impl::tryInitialize() {
   const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
   spdlog::info("initialized at t={:.3f}: roll {:.2f} deg, pitch {:.2f} deg, gyro bias [{:.4f} {:.4f} {:.4f}] rad/s",
                init.t, roll * 57.29578, pitch * 57.29578, r.bias.gyro.x(), r.bias.gyro.y(), r.bias.gyro.z());
-  updateHealth(init.t, moving_start ? HealthState::kWarn : HealthState::kOk,
-               moving_start ? HealthEvent::kInitializedWhileMoving : HealthEvent::kNone);
+  const bool suspect = moving_start || r.large_gyro_mean;
+  updateHealth(init.t, suspect ? HealthState::kWarn : HealthState::kOk,
+               suspect ? HealthEvent::kInitializedWhileMoving : HealthEvent::kNone, suspect ? r.message : "");
 }
 
 }  // namespace lion

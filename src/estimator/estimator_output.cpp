@@ -1,6 +1,8 @@
 // IMU-rate output: propagated causally from the latest smoothed keyframe state
 // (imu/imu_propagator.h), restarted at every keyframe and replayed over the IMU samples
 // that arrived after the keyframe time.
+#include <spdlog/spdlog.h>
+
 #include "estimator_impl.h"
 
 namespace lion {
@@ -30,6 +32,13 @@ void Estimator::Impl::emitImuOutput(const ImuSample& s) {
   if (method != EstimatorMethod::kLion || !propagator.initialized()) return;
   const PropagateStatus st = propagator.propagate(s);
   if (st == PropagateStatus::kInvalid || st == PropagateStatus::kNotInitialized) return;
+  if (monitor.deadReckoning(s.t) && health.event != HealthEvent::kDeadReckoning) {
+    // No keyframe with a lidar factor for a while (lidar lost, or none at all): the output
+    // is IMU dead reckoning.
+    updateHealth(s.t, HealthState::kError, HealthEvent::kDeadReckoning,
+                 fmt::format("no lidar factor for more than {:.1f} s (health.max_dead_reckoning)",
+                             config.health.max_dead_reckoning));
+  }
   OdometryOutput o = propagator.output();
   o.t = s.t;
   o.health = health.state;

@@ -123,15 +123,17 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
 /// gap the readings are interpolated, not measured: the factor's noise is inflated there,
 /// so a made-up acceleration cannot pin a wrong velocity (which the lidar could not
 /// correct along a shaft).
-void Estimator::Impl::predict(ScanFrame& f) const {
+void Estimator::Impl::predict(ScanFrame& f) {
   ImuNoise noise = imu_noise;
   f.imu_gap = imuGapWithin(imu, prev_kf_time, f.t_end, imu_guard.gapThreshold());
   if (f.imu_gap) {
     constexpr double kGapNoiseInflation = 30.0;
     noise.accel_noise_density *= kGapNoiseInflation;
     noise.gyro_noise_density *= kGapNoiseInflation;
-    spdlog::warn("IMU gap inside keyframe interval [{:.3f}, {:.3f}]: IMU factor noise inflated x{}", prev_kf_time,
-                 f.t_end, kGapNoiseInflation);
+    if (imu_gap_log.allow(f.t_end)) {
+      spdlog::warn("IMU gap inside keyframe interval [{:.3f}, {:.3f}]: IMU factor noise inflated x{}{}", prev_kf_time,
+                   f.t_end, kGapNoiseInflation, imu_gap_log.suppressedNote());
+    }
   }
   f.pre.emplace(preintegrate(imu, noise, last_kf.state, last_kf.bias, g_W, prev_kf_time, f.t_end, f.track));
   f.predicted = f.pre->predict(last_kf.state, last_kf.bias, g_W);
@@ -163,21 +165,29 @@ void Estimator::Impl::measureLidar(ScanFrame& f) {
     // the far-end stop).
     f.lidar.measurement = standstill.zeroMotion();
     ++summary.scans_standstill;
-  } else if (f.have_scan && f.have_prev && local_map) {
+  } else if (f.have_scan && f.have_prev) {
     // Scan-to-map: T_W_Lcurr from the map. The acceptance checks see it relative to the
     // previous keyframe, like a scan-to-scan result (GICP's H is on the right perturbation
     // of the scan pose, the same for both); the smoother gets it as an absolute factor.
     const Pose T_W_Lprev = last_kf.state.T_W_B * T_B_L;
-    GicpResult r = gicp.align(*local_map, *f.cloud, T_W_Lprev * f.guess);
-    f.map_matched = true;
-    f.T_W_L_map = r.T_target_source;
-    r.T_target_source = T_W_Lprev.inverse() * r.T_target_source;
-    f.lidar = lidar_acceptance.check(r, f.guess, f.cloud->size());
-    if (f.lidar.measurement) f.map_measurement = LidarMapMeasurement{f.T_W_L_map, f.lidar.measurement->information};
-    if (f.lidar.degenerate_removed) ++summary.scans_degenerate;
-  } else if (f.have_scan && f.have_prev) {
-    const GicpResult r = gicp.align(*prev_cloud, *f.cloud, f.guess);
-    f.lidar = lidar_acceptance.check(r, f.guess, f.cloud->size());
+    // Guesses and results in the target's frame: W for the map, the previous scan's L else.
+    const Pose T_target_Lprev = local_map ? T_W_Lprev : Pose::Identity();
+    const auto align = [&](const Pose& T_target_L) {
+      return local_map ? gicp.align(*local_map, *f.cloud, T_target_L) : gicp.align(*prev_cloud, *f.cloud, T_target_L);
+    };
+    const auto check = [&](GicpResult r) {
+      if (local_map) r.T_target_source = T_W_Lprev.inverse() * r.T_target_source;
+      return lidar_acceptance.check(r, f.guess, f.cloud->size());
+    };
+    const RegistrationResult reg =
+        registration.align(gicp, T_target_Lprev * f.guess, {T_target_Lprev}, align, check);
+    countRegistration(reg.outcome);
+    f.lidar = reg.check;
+    if (local_map) {
+      f.map_matched = true;
+      f.T_W_L_map = reg.gicp.T_target_source;
+      if (f.lidar.measurement) f.map_measurement = LidarMapMeasurement{f.T_W_L_map, f.lidar.measurement->information};
+    }
     if (f.lidar.degenerate_removed) ++summary.scans_degenerate;
   } else {
     f.lidar.rejection = LidarRejection::kEmptyScan;
@@ -242,8 +252,11 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
     return true;
   }
   // Divergence or a rejected keyframe: restart the window from the IMU prediction.
-  spdlog::error("smoother failed at t={:.3f} ({}): re-initializing from the IMU prediction", f.t_end,
-                res.ok ? "speed or state out of bounds" : res.message);
+  ++summary.smoother_restarts;
+  if (smoother_log.allow(f.t_end)) {
+    spdlog::error("smoother failed at t={:.3f} ({}): re-initializing from the IMU prediction{}", f.t_end,
+                  res.ok ? "speed or state out of bounds" : res.message, smoother_log.suppressedNote());
+  }
   NavState x = f.predicted;
   x.t = f.t_end;
   if (x.v_W.norm() > max_speed) x.v_W.setZero();
@@ -275,7 +288,9 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
   health.smoother_ms = f.backend_ms;
   health.scans_processed = summary.keyframes;
   health.scans_without_lidar_factor = summary.scans_without_lidar_factor;
-  if (!lidar_used) {
+  if (checkRunHealth(f.t_end, lidar_used, last_kf.state.v_W)) {
+    // dead reckoning or implausible motion: checkRunHealth set the health
+  } else if (!lidar_used) {
     const auto max_failures = static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures);
     updateHealth(f.t_end, consecutive_lidar_failures >= max_failures ? HealthState::kError : HealthState::kWarn,
                  HealthEvent::kLidarRejected, f.lidar.describe(), f.lidar.rejection);
@@ -289,6 +304,29 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
   if (callbacks.on_health) callbacks.on_health(health);
 }
 
+bool Estimator::Impl::checkRunHealth(double t, bool lidar_used, const Vec3& v_W) {
+  const std::string implausible = monitor.keyframe(t, lidar_used, v_W);
+  if (!lidar_used && monitor.deadReckoning(t)) {
+    updateHealth(t, HealthState::kError, HealthEvent::kDeadReckoning,
+                 fmt::format("no lidar factor for more than {:.1f} s (health.max_dead_reckoning)",
+                             config.health.max_dead_reckoning));
+    return true;
+  }
+  if (!implausible.empty()) {
+    updateHealth(t, HealthState::kWarn, HealthEvent::kImplausibleMotion, implausible);
+    return true;
+  }
+  return false;
+}
+
+void Estimator::Impl::countRegistration(RegistrationOutcome o) {
+  switch (o) {
+    case RegistrationOutcome::kFirstTry: ++summary.gicp_first_try; break;
+    case RegistrationOutcome::kRecovered: ++summary.gicp_recovered; break;
+    case RegistrationOutcome::kFailed: ++summary.gicp_failed; break;
+  }
+}
+
 void Estimator::Impl::updateMap(const ScanFrame& f) {
   if (!f.have_scan) return;
   const auto max_failures = static_cast<std::size_t>(config.lidar_acceptance.max_consecutive_failures);
@@ -296,8 +334,10 @@ void Estimator::Impl::updateMap(const ScanFrame& f) {
   if (local_map && consecutive_lidar_failures >= max_failures && !map_restarted_in_failure_streak &&
       !local_map->empty()) {
     map_restarted_in_failure_streak = true;
-    spdlog::warn("t={:.3f}: {} scans in a row did not match the local map: the map restarts from this scan", f.t_end,
-                 consecutive_lidar_failures);
+    if (map_log.allow(f.t_end)) {
+      spdlog::warn("t={:.3f}: {} scans in a row did not match the local map: the map restarts from this scan{}",
+                   f.t_end, consecutive_lidar_failures, map_log.suppressedNote());
+    }
     local_map->clear();
     ++summary.map_resets;
   }

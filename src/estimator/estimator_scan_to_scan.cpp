@@ -13,15 +13,29 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
   imu.dropBefore(t_end - 0.5);
   ++summary.keyframes;
   if (!step.first && !step.used) ++summary.scans_without_lidar_factor;
-  frontend_ms_sum += std::chrono::duration<double, std::milli>(Clock::now() - t_start).count();
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t_start).count();
+  frontend_ms_sum += ms;
+  health.scans_processed = summary.keyframes;
+  health.scans_without_lidar_factor = summary.scans_without_lidar_factor;
+  health.kappa = step.observability.kappa;
+  health.gicp_ms = ms;
+  health.smoother_ms = 0.0;
 
-  const OdometryOutput& out = step.odometry;
+  if (step.matched) countRegistration(step.outcome);
+  if (step.first && !monitor.started()) monitor.start(t_end);
+
+  OdometryOutput out = step.odometry;
+  const bool ok = step.used || step.first;
+  if (checkRunHealth(t_end, ok, out.v_W)) {
+    out.health = health.state;  // dead reckoning or implausible motion
+  } else {
+    updateHealth(t_end, out.health, ok ? HealthEvent::kNone : HealthEvent::kScanToScanGicpRejected);
+  }
   ++summary.odometry_outputs;
   if (callbacks.on_odometry) callbacks.on_odometry(out);
   if (callbacks.on_observability && !step.first) callbacks.on_observability(step.observability);
   if (callbacks.on_keyframe) callbacks.on_keyframe({t_end, out.T_W_B, out.v_W, init.bias, T_B_L, step.used});
-  const bool ok = step.used || step.first;
-  updateHealth(t_end, out.health, ok ? HealthEvent::kNone : HealthEvent::kScanToScanGicpRejected);
+  if (callbacks.on_health) callbacks.on_health(health);
 }
 
 }  // namespace lion

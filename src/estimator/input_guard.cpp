@@ -2,7 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace lion {
 
@@ -21,8 +24,33 @@ double StreamStats::rate() const {
   return (accepted > 1 && span > 0.0) ? static_cast<double>(accepted - 1) / span : 0.0;
 }
 
+namespace {
+constexpr std::size_t kLearnedIntervals = 15;  ///< the period is the median of this many intervals
+}
+
 StreamGuard::StreamGuard(std::string name, double gap_threshold) : gap_threshold_(gap_threshold) {
   stats_.name = std::move(name);
+}
+
+StreamGuard StreamGuard::learning(std::string name, double min_gap, double factor) {
+  StreamGuard g(std::move(name), min_gap);
+  g.factor_ = factor;
+  return g;
+}
+
+double StreamGuard::gapThreshold() const {
+  if (factor_ <= 0.0) return gap_threshold_;
+  if (intervals_.size() < 2) return std::numeric_limits<double>::infinity();
+  return std::max(gap_threshold_, factor_ * stats_.period);
+}
+
+void StreamGuard::learn(double dt) {
+  if (factor_ <= 0.0) return;
+  intervals_.push_back(dt);
+  if (intervals_.size() > kLearnedIntervals) intervals_.pop_front();
+  std::vector<double> v(intervals_.begin(), intervals_.end());
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  stats_.period = v[v.size() / 2];
 }
 
 InputVerdict StreamGuard::check(double t, bool payload_valid) {
@@ -40,10 +68,14 @@ InputVerdict StreamGuard::check(double t, bool payload_valid) {
   }
   if (counter) {
     ++*counter;
-    // Log the first few of each kind, then every 1000th, so a flood cannot drown the log.
-    if (*counter <= 5 || *counter % 1000 == 0) {
-      spdlog::warn("{} input at t={:.6f} dropped: {} (last accepted {:.6f}; {} so far)", stats_.name, t, toString(v),
-                   stats_.last_t, *counter);
+    if (drop_log_.allow(t)) {
+      if (stats_.accepted > 0) {
+        spdlog::warn("{} input at t={:.6f} dropped: {} (last accepted {:.6f}; {} so far){}", stats_.name, t,
+                     toString(v), stats_.last_t, *counter, drop_log_.suppressedNote());
+      } else {
+        spdlog::warn("{} input at t={:.6f} dropped: {} (none accepted yet; {} so far){}", stats_.name, t, toString(v),
+                     *counter, drop_log_.suppressedNote());
+      }
     }
     return v;
   }
@@ -51,11 +83,17 @@ InputVerdict StreamGuard::check(double t, bool payload_valid) {
     stats_.first_t = t;
   } else {
     const double dt = t - stats_.last_t;
+    const double threshold = gapThreshold();
     stats_.max_gap = std::max(stats_.max_gap, dt);
-    stats_.in_gap = dt > gap_threshold_;
+    stats_.in_gap = dt > threshold;
     if (stats_.in_gap) {
       ++stats_.gaps;
-      spdlog::warn("{} gap of {:.3f} s before t={:.6f} (threshold {:.3f} s)", stats_.name, dt, t, gap_threshold_);
+      if (gap_log_.allow(t)) {
+        spdlog::warn("{} gap of {:.3f} s before t={:.6f} (threshold {:.3f} s; {} so far){}", stats_.name, dt, t,
+                     threshold, stats_.gaps, gap_log_.suppressedNote());
+      }
+    } else {
+      learn(dt);  // a gap does not teach the period
     }
   }
   stats_.last_t = t;

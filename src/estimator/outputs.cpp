@@ -17,6 +17,10 @@ const char* toString(HealthEvent e) {
     case HealthEvent::kLowObservability: return "low observability (kappa above threshold)";
     case HealthEvent::kSmootherReinitialized: return "smoother re-initialized";
     case HealthEvent::kScanToScanGicpRejected: return "GICP rejected: constant-velocity/IMU guess used";
+    case HealthEvent::kNoImu: return "no IMU data: LION needs the IMU (imu.topic)";
+    case HealthEvent::kDeadReckoning: return "dead reckoning without a lidar factor";
+    case HealthEvent::kKeyframeStarvation: return "keyframe starvation: lidar scans arrive, no keyframe is made";
+    case HealthEvent::kImplausibleMotion: return "implausible motion";
   }
   return "?";
 }
@@ -38,7 +42,10 @@ std::string describe(LidarRejection r, std::size_t inliers) {
 }
 
 std::string healthReason(HealthEvent e, const std::string& detail) {
-  const bool has_detail = e == HealthEvent::kInitializationFailed || e == HealthEvent::kLidarRejected;
+  const bool has_detail = e == HealthEvent::kInitializationFailed || e == HealthEvent::kLidarRejected ||
+                          e == HealthEvent::kInitializedWhileMoving || e == HealthEvent::kDeadReckoning ||
+                          e == HealthEvent::kKeyframeStarvation || e == HealthEvent::kImplausibleMotion;
+  if (has_detail && detail.empty()) return toString(e);
   return has_detail ? std::string(toString(e)) + ": " + detail : std::string(toString(e));
 }
 

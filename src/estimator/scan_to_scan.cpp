@@ -1,5 +1,7 @@
 #include "scan_to_scan.h"
 
+#include <algorithm>
+
 #include "lion/imu/imu_noise_config.h"
 #include "lion/lidar/imu_guess.h"
 #include "lion/lidar/observability.h"
@@ -15,7 +17,8 @@ ScanToScanOdometry::ScanToScanOdometry(const LionConfig& c)
       imu_noise_(imuNoiseFromConfig(c.imu)),
       g_W_(0.0, 0.0, -c.imu.gravity),
       T_B_L_(c.extrinsics.T_B_L.toPose()),
-      gicp_(c.gicp) {}
+      gicp_(c.gicp),
+      registration_(c.registration, c.gicp.max_correspondence_distance) {}
 
 ScanToScanOdometry::Step ScanToScanOdometry::process(const LidarScan& scan, double t_end, const ImuBuffer& imu,
                                                      const InitialState& init) {
@@ -33,7 +36,9 @@ ScanToScanOdometry::Step ScanToScanOdometry::process(const LidarScan& scan, doub
 
   step.observability.t = t_end;
   if (!step.first && prev_cloud_ && !prev_cloud_->empty() && pp.cloud && !pp.cloud->empty()) {
-    step.used = extendChain(*pp.cloud, p.guess, dt, step.observability);
+    step.matched = true;
+    step.outcome = extendChain(*pp.cloud, p.guess, dt, step.observability);
+    step.used = step.outcome != RegistrationOutcome::kFailed;
   }
   prev_cloud_ = pp.cloud;
   prev_t_ = t_end;
@@ -79,16 +84,25 @@ ScanToScanOdometry::Prediction ScanToScanOdometry::predictWithImu(double t_end, 
   return p;
 }
 
-bool ScanToScanOdometry::extendChain(const PreprocessedCloud& cloud, const Pose& guess, double dt,
-                                     ObservabilityOutput& obs) {
-  const GicpResult r = gicp_.align(*prev_cloud_, cloud, guess);
-  const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(cloud.size());
-  Pose rel = guess;
-  bool used = false;
-  if (static_cast<int>(r.num_inliers) >= min_inliers_ && ratio >= min_inlier_ratio_) {
-    rel = r.T_target_source;
-    used = true;
-  }
+RegistrationOutcome ScanToScanOdometry::extendChain(const PreprocessedCloud& cloud, const Pose& guess, double dt,
+                                                   ObservabilityOutput& obs) {
+  const auto align = [&](const Pose& g) { return gicp_.align(*prev_cloud_, cloud, g); };
+  const auto check = [&](const GicpResult& r) {
+    LidarCheck c;
+    c.inliers = r.num_inliers;
+    const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, cloud.size()));
+    if (static_cast<int>(r.num_inliers) < min_inliers_ || ratio < min_inlier_ratio_) {
+      c.rejection = LidarRejection::kTooFewInliers;
+    } else if (!r.T_target_source.matrix().allFinite()) {
+      c.rejection = LidarRejection::kHessianNotFinite;
+    } else {
+      c.measurement = LidarMeasurement{r.T_target_source, Mat6::Identity()};
+    }
+    return c;
+  };
+  const RegistrationResult reg = registration_.align(gicp_, guess, {Pose::Identity()}, align, check);
+  const bool used = reg.outcome != RegistrationOutcome::kFailed;
+  const Pose rel = used ? reg.gicp.T_target_source : guess;
   const Vec3 p_before = (T_W_L_chain_ * T_B_L_.inverse()).translation();
   T_W_L_chain_ = T_W_L_chain_ * rel;
   T_W_L_chain_.linear() = orthonormalize(T_W_L_chain_.linear());  // no drift off SO(3) over long chains
@@ -102,7 +116,7 @@ bool ScanToScanOdometry::extendChain(const PreprocessedCloud& cloud, const Pose&
   obs.eigenvectors = o.eigenvectors;
   obs.degenerate = o.degenerate;
   obs.kappa_scan = o.kappa;
-  return used;
+  return reg.outcome;
 }
 
 }  // namespace lion

@@ -6,6 +6,7 @@
 #include "imu_prediction.h"
 #include "lion/config/lion_config.h"
 #include "lion/estimator/outputs.h"
+#include "lion/estimator/robust_registration.h"
 #include "lion/lidar/gicp.h"
 #include "lion/lidar/preprocess.h"
 
@@ -27,6 +28,8 @@ class ScanToScanOdometry {
     ObservabilityOutput observability;  ///< of the scan (not computed for the first one)
     bool first = false;                 ///< the first scan: the chain starts here
     bool used = false;                  ///< the GICP result extended the chain (else the guess did)
+    bool matched = false;               ///< GICP ran (a previous and a current cloud with points)
+    RegistrationOutcome outcome = RegistrationOutcome::kFailed;  ///< when matched
   };
   /// Extends the chain by the scan ending at t_end; with IMU the first scan is placed
   /// from `init`, integrating `imu` from init.t.
@@ -39,9 +42,10 @@ class ScanToScanOdometry {
   };
   Prediction predictWithoutImu(double t_end, double dt) const;
   Prediction predictWithImu(double t_end, const ImuBuffer& imu, const InitialState& init);
-  /// Aligns `cloud` to the previous scan from `guess` and appends the result (or the
-  /// guess, when GICP is rejected) to the chain; true when GICP was used.
-  bool extendChain(const PreprocessedCloud& cloud, const Pose& guess, double dt, ObservabilityOutput& obs);
+  /// Aligns `cloud` to the previous scan from `guess` (RobustRegistration: adaptive
+  /// threshold, retries, also from no motion) and appends the result (or the guess, when
+  /// GICP failed) to the chain.
+  RegistrationOutcome extendChain(const PreprocessedCloud& cloud, const Pose& guess, double dt, ObservabilityOutput& obs);
 
   PreprocessConfig preprocess_;
   RangeLimits range_;
@@ -52,6 +56,7 @@ class ScanToScanOdometry {
   Vec3 g_W_;
   Pose T_B_L_;
   Gicp gicp_;
+  RobustRegistration registration_;
 
   bool without_imu_ = false;
   bool started_ = false;                   ///< the first scan was processed

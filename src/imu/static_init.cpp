@@ -110,13 +110,19 @@ StaticInitResult estimateStaticInit(const std::vector<ImuSample>& samples, const
   }
   r.valid = true;
   r.is_static = r.gyro_std <= config.static_gyro_threshold && r.accel_std <= config.static_accel_threshold;
+  // A steady turn has a small rate spread, like a bias: a mean rate above a plausible bias
+  // is reported (the bias is still estimated; the smoother corrects it with the lidar).
+  r.large_gyro_mean = r.is_static && gyro_mean.norm() > config.max_gyro_bias;
   r.accel_magnitude_ok = std::abs(r.accel_mean_norm - gravity) <= config.accel_magnitude_tolerance;
   r.R_W_B = gravityAlignedRotation(acc_mean);
   r.gravity_B = -gravity * acc_mean / r.accel_mean_norm;
   r.bias.gyro = r.is_static ? gyro_mean : Vec3::Zero();
 
   std::ostringstream m;
-  if (!r.is_static) {
+  if (r.large_gyro_mean) {
+    m << "mean angular rate " << gyro_mean.norm() << " rad/s taken as gyro bias is above init.max_gyro_bias ("
+      << config.max_gyro_bias << " rad/s): if the platform was turning at the start, the bias is wrong";
+  } else if (!r.is_static) {
     m << "moving start: angular-rate std " << r.gyro_std << " rad/s (max " << config.static_gyro_threshold
       << "), specific-force std " << r.accel_std << " m/s^2 (max " << config.static_accel_threshold
       << "); best-effort gravity from the mean specific force, gyro bias not estimated";

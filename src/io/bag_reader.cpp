@@ -240,6 +240,13 @@ bool BagReader::next(SensorMessage& out) {
 
 const BagReadStats& BagReader::stats() const { return impl_->stats; }
 
+bool BagReader::hasSensor(SensorMessage::Kind kind) const {
+  for (const auto& [topic, k] : impl_->kinds) {
+    if (k == kind) return true;
+  }
+  return false;
+}
+
 const PointCloudLayout* BagReader::lidarLayout() const { return impl_->clouds ? impl_->clouds->layout() : nullptr; }
 
 }  // namespace lion

@@ -162,7 +162,8 @@ PointCloudLayout detectLayout(const RawPointCloud& cloud, const PointCloudDecode
                    "(first point = stamp)",
                    options.azimuth_clockwise ? "clockwise" : "counter-clockwise", options.sweep_period);
     } else {
-      spdlog::warn("point cloud has no per-point time field: all points get the scan stamp (no deskew possible)");
+      spdlog::info("point cloud has no per-point time field: used as it is, all points at the stamp (no deskew; "
+                   "lidar.derive_time_from_azimuth: true derives times from the azimuth of a spinning sweep)");
     }
   }
   return layout;

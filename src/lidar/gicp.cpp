@@ -86,6 +86,10 @@ Gicp::Gicp(const GicpConfig& config) : config_(config) {
 
 Gicp::~Gicp() = default;
 
+void Gicp::setMaxCorrespondenceDistance(double d) {
+  if (d > 0.0 && std::isfinite(d)) config_.max_correspondence_distance = d;
+}
+
 template <class Target>
 GicpLinearization Gicp::linearizeAgainst(const Target& target, const PreprocessedCloud& source, const Pose& T) const {
   const std::size_t n = source.size();

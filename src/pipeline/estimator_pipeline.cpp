@@ -31,7 +31,11 @@ PipelineSummary EstimatorPipeline::summary() const {
   s.method = method_;
   s.estimator = estimator_.summary();
   s.odometry_outputs = s.estimator->odometry_outputs;
-  if (!s.estimator->initialized) s.failure = "the estimator never initialized (no or too little IMU data?)";
+  if (s.estimator->no_imu) {
+    s.failure = "no IMU data: LION needs the IMU on imu.topic (--method scan-to-scan runs without one)";
+  } else if (!s.estimator->initialized) {
+    s.failure = "the estimator never initialized (no or too little IMU data?)";
+  }
   return s;
 }
 

@@ -76,6 +76,35 @@ TEST_F(RunMethodsCli, HeroWritesSupervisedOdometryAndSwitches) {
   EXPECT_LT(e.paper.final_position_error, 1.0);
 }
 
+TEST_F(RunMethodsCli, MissingImuTopicStopsAtOnceNamingIt) {
+  // A config whose IMU topic is not in the bag: LION cannot run, and says why before
+  // reading anything (no stream of "IMU latest t=-1e300" lines).
+  const fs::path cfg = dir_ / "no_imu.yaml";
+  std::ofstream(cfg) << "imu:\n  topic: /imu/missing\n";
+  const Result r = run(lion() + " run " + bag().string() + " --config " + cfg.string() + " --out " +
+                       (dir_ / "lion").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("no IMU topic '/imu/missing' (imu.topic)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("e+"), std::string::npos) << "no sentinel value: " << r.out;
+  // Scan-to-scan runs without one, and its summary ends with the verdict.
+  const Result s = run(lion() + " run " + bag().string() + " --config " + cfg.string() +
+                       " --method scan-to-scan --out " + (dir_ / "s2s").string());
+  ASSERT_EQ(s.status, 0) << s.out;
+  EXPECT_NE(s.out.find("verdict: OK"), std::string::npos) << s.out;
+}
+
+TEST_F(RunMethodsCli, LidarLostIsAnErrorVerdict) {
+  // The bag's lidar topic exists, but the scans are cropped away (max_range below every
+  // return): IMU dead reckoning the whole run, which the verdict must call an ERROR.
+  const fs::path cfg = dir_ / "blind.yaml";
+  std::ofstream(cfg) << "lidar:\n  min_range: 0.01\n  max_range: 0.02\n";
+  const Result r = run(lion() + " run " + bag().string() + " --config " + cfg.string() + " --out " +
+                       (dir_ / "blind").string());
+  EXPECT_NE(r.out.find("verdict: ERROR"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("without a lidar factor"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("final health: ERROR"), std::string::npos) << r.out;
+}
+
 TEST_F(RunMethodsCli, UnknownMethodIsAnError) {
   const Result r = run(lion() + " run " + bag().string() + " --method gps --out " + (dir_ / "x").string());
   EXPECT_NE(r.status, 0);

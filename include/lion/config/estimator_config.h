@@ -123,7 +123,7 @@ struct SmootherConfig : cfg::Section {
   bool compute_covariance = false;
   RobustKernel lidar_robust_kernel = RobustKernel::kNone;
   double lidar_robust_width = 3.0;
-  double max_speed = 20.0;
+  double max_speed = 80.0;
 
   template <class V>
   void visit(V& v) {
@@ -149,6 +149,7 @@ struct InitConfig : cfg::Section {
   double static_gyro_threshold = 0.05;
   double static_accel_threshold = 0.2;
   double accel_magnitude_tolerance = 0.5;
+  double max_gyro_bias = 0.025;
 
   template <class V>
   void visit(V& v) {
@@ -157,6 +158,30 @@ struct InitConfig : cfg::Section {
     v("static_accel_threshold", static_accel_threshold, cfg::positive(), "max specific-force std for a static start [m/s^2]");
     v("accel_magnitude_tolerance", accel_magnitude_tolerance, cfg::positive(),
       "|mean specific force| may differ from imu.gravity by this much, else a warning [m/s^2]");
+    v("max_gyro_bias", max_gyro_bias, cfg::positive(),
+      "a static start's mean angular rate above this is reported (WARN): a steady turn at the start looks like a "
+      "gyro bias [rad/s]");
+  }
+};
+
+/// What the run's health calls trouble (lion/estimator/health_monitor.h): how long the
+/// estimate may coast on the IMU without a lidar factor, how long lidar scans may arrive
+/// without a keyframe, and the speed and acceleration no platform reaches.
+struct HealthConfig : cfg::Section {
+  double max_dead_reckoning = 3.0;
+  double max_keyframe_interval = 3.0;
+  double max_speed = 60.0;
+  double max_acceleration = 50.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("max_dead_reckoning", max_dead_reckoning, cfg::positive(),
+      "longer without a lidar factor (IMU or constant-velocity dead reckoning) is an ERROR [s]");
+    v("max_keyframe_interval", max_keyframe_interval, cfg::positive(),
+      "longer without a keyframe while lidar scans arrive (keyframe starvation) is an ERROR [s]");
+    v("max_speed", max_speed, cfg::positive(), "a keyframe faster than this is implausible: WARN [m/s]");
+    v("max_acceleration", max_acceleration, cfg::positive(),
+      "a velocity change between keyframes faster than this is implausible: WARN [m/s^2]");
   }
 };
 

@@ -29,6 +29,33 @@ struct LidarAcceptanceConfig : cfg::Section {
   }
 };
 
+/// How each scan is registered beyond one GICP call (lion/estimator/robust_registration.h):
+/// the correspondence threshold adapts to how far the guesses have been off (KISS-ICP's
+/// adaptive threshold: 3 sigma of the recent model deviations, the rotation part as the
+/// arc at `adaptive_range`), never below gicp.max_correspondence_distance; a result that
+/// fails its checks is retried (coarse-to-fine from the guess with a wider threshold, then
+/// from the alternative guesses: no motion, and without IMU the previous motion) and the
+/// best retry that passes is kept.
+struct RegistrationConfig : cfg::Section {
+  bool adaptive_threshold = true;
+  double adaptive_max_distance = 4.0;
+  double adaptive_range = 30.0;
+  bool retry = true;
+  double retry_threshold_factor = 3.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("adaptive_threshold", adaptive_threshold, cfg::any(),
+      "widen the GICP threshold to 3 sigma of the recent guess errors (floor: gicp.max_correspondence_distance)");
+    v("adaptive_max_distance", adaptive_max_distance, cfg::positive(), "the adaptive threshold's ceiling [m]");
+    v("adaptive_range", adaptive_range, cfg::positive(),
+      "range at which a rotation error of the guess counts as a displacement (arc length) [m]");
+    v("retry", retry, cfg::any(), "retry a GICP result that fails its checks before giving the scan up");
+    v("retry_threshold_factor", retry_threshold_factor, cfg::range(1.0, 20.0),
+      "the coarse retry's threshold, as a multiple of the current one");
+  }
+};
+
 /// Degeneracy-aware lidar factor (lion/lidar/degeneracy.h): translation directions of the
 /// GICP information (rotation eliminated) with lambda_max / lambda above `ratio` keep only
 /// `weight` of their information, so the factor constrains only what the scene observes.

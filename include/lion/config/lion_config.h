@@ -23,6 +23,7 @@ struct LionConfig : cfg::Section {
   LocalMapConfig local_map;
   GicpConfig gicp;
   LidarAcceptanceConfig lidar_acceptance;
+  RegistrationConfig registration;
   DegeneracyConfig degeneracy;
   LongBaselineConfig long_baseline;
   ObservabilityConfig observability;
@@ -30,6 +31,7 @@ struct LionConfig : cfg::Section {
   ZeroVelocityConfig zero_velocity;
   SmootherConfig smoother;
   InitConfig init;
+  HealthConfig health;
   WioConfig wio;
   HeroConfig hero;
 
@@ -44,6 +46,7 @@ struct LionConfig : cfg::Section {
     v("local_map", local_map, {}, "the local map of the scan-to-map front-end");
     v("gicp", gicp, {}, "scan registration (generalized ICP)");
     v("lidar_acceptance", lidar_acceptance, {}, "when a GICP result becomes a lidar factor");
+    v("registration", registration, {}, "adaptive GICP threshold and retries of failed registrations");
     v("degeneracy", degeneracy, {}, "degeneracy-aware lidar factor");
     v("long_baseline", long_baseline, {}, "long-baseline lidar links to an older keyframe");
     v("observability", observability, {}, "the observability score kappa of a scan");
@@ -51,6 +54,7 @@ struct LionConfig : cfg::Section {
     v("zero_velocity", zero_velocity, {}, "zero-velocity update at standstill");
     v("smoother", smoother, {}, "fixed-lag smoother");
     v("init", init, {}, "static initialization of the LION estimator");
+    v("health", health, {}, "when the run's health turns WARN or ERROR (dead reckoning, starvation, implausible motion)");
     v("wio", wio, {}, "wheel-inertial odometry (the WIO baseline)");
     v("hero", hero, {}, "supervisor of odometry sources (HeRO)");
   }

@@ -52,7 +52,7 @@ struct LidarConfig : cfg::Section {
   double max_range = 100.0;
   double rate = 10.0;
   LidarTimeField time_field = LidarTimeField::kAuto;
-  bool derive_time_from_azimuth = true;
+  bool derive_time_from_azimuth = false;
 
   template <class V>
   void visit(V& v) {
@@ -63,7 +63,7 @@ struct LidarConfig : cfg::Section {
     v("time_field", time_field, cfg::any(),
       "per-point time field: auto picks one from the known fields (and logs it), none ignores them");
     v("derive_time_from_azimuth", derive_time_from_azimuth, cfg::any(),
-      "without a per-point time: derive it from the azimuth of a spinning lidar (else 0)");
+      "without a per-point time field: derive each point's time from its azimuth in a spinning sweep; off: the cloud is used as it is (all points at the stamp: right for clouds the driver or dataset already motion-compensated)");
   }
   std::string validate() const {
     if (topic.empty()) return "topic must not be empty";

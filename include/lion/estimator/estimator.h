@@ -8,6 +8,7 @@
 
 #include "lion/config/lion_config.h"
 #include "lion/core/types.h"
+#include "lion/estimator/health_monitor.h"
 #include "lion/estimator/outputs.h"
 
 namespace lion {
@@ -33,11 +34,22 @@ struct EstimatorSummary {
   std::size_t map_points = 0;        ///< scan-to-map: points in the local map at the end
   std::size_t map_peak_bytes = 0;    ///< scan-to-map: the local map's largest storage
   std::size_t map_resets = 0;        ///< scan-to-map: the map restarted (lidar lost, smoother restart)
+  std::size_t smoother_restarts = 0; ///< the window restarted from the IMU prediction (divergence)
+  std::size_t lidar_gaps = 0;        ///< lidar intervals the stream's learned period calls gaps
+  double lidar_period = 0.0;         ///< the lidar period learned from the stream [s]
+  std::size_t scans_dropped_no_imu = 0;  ///< scans dropped: no IMU data reaches them
+  bool no_imu = false;               ///< LION got lidar scans but never an IMU sample
+  double data_start = 0.0, data_end = 0.0;  ///< first and last input stamp [s]
+  /// GICP outcomes (both front-ends): accepted at the first try, accepted after a retry,
+  /// rejected after the retries (GicpRetry, lion/estimator/lidar_acceptance.h).
+  std::size_t gicp_first_try = 0, gicp_recovered = 0, gicp_failed = 0;
+  HealthTotals health;               ///< dead reckoning, starvation, implausible motion (HealthMonitor)
   double mean_frontend_ms = 0.0;
   double mean_backend_ms = 0.0;
   HealthState final_state = HealthState::kInitializing;
   bool initialized = false;
   bool moving_start = false;        ///< initialization detected motion (best-effort gravity)
+  bool init_large_gyro_mean = false;  ///< a static start whose mean rate exceeded init.max_gyro_bias
   bool extrinsic_online = false;    ///< LION estimated T_B_L online (extrinsics.estimate_online)
   Pose T_B_L = Pose::Identity();    ///< the final extrinsic estimate
   /// Its sigmas [rotation rad; translation m] (KeyframeOutput::T_B_L_sigma; NaN: unknown).

@@ -68,14 +68,20 @@ enum class HealthEvent : std::uint8_t {
   kLowObservability,         ///< kappa above observability.kappa_threshold
   kSmootherReinitialized,    ///< divergence or a rejected keyframe: the window restarted
   kScanToScanGicpRejected,   ///< scan-to-scan: the GICP result failed the inlier checks
+  kNoImu,                    ///< LION: lidar scans but no IMU data (imu.topic)
+  kDeadReckoning,            ///< no lidar factor for longer than health.max_dead_reckoning
+  kKeyframeStarvation,       ///< lidar scans arrive but no keyframe for health.max_keyframe_interval
+  kImplausibleMotion,        ///< a keyframe above health.max_speed or health.max_acceleration
 };
+constexpr std::size_t kNumHealthEvents = static_cast<std::size_t>(HealthEvent::kImplausibleMotion) + 1;
 /// The text of an event as logged and written to health.csv ("" for kNone). Events with
 /// a detail (kInitializationFailed, kLidarRejected) are followed by ": " and the detail
 /// in HealthOutput::reason.
 const char* toString(HealthEvent e);
 
 /// HealthOutput::reason for an event: toString(e), followed by ": " and `detail` for the
-/// events with a detail (the static initializer's message, describe(LidarRejection, ...)).
+/// events with a detail (the static initializer's message, describe(LidarRejection, ...),
+/// the limit a dead reckoning, starvation or implausible motion crossed).
 std::string healthReason(HealthEvent e, const std::string& detail = {});
 
 /// Why a keyframe's lidar measurement was rejected (LION).

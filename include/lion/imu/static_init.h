@@ -53,6 +53,9 @@ struct StaticInitResult {
   bool valid = false;               ///< enough finite samples spanning static_duration: estimates usable
   bool is_static = false;           ///< rate and specific-force std below the thresholds
   bool accel_magnitude_ok = false;  ///< | |mean specific force| - gravity | <= accel_magnitude_tolerance
+  /// Static, but the mean rate (taken as the gyro bias) exceeds InitConfig::max_gyro_bias:
+  /// a steady turn looks like this (the message says so).
+  bool large_gyro_mean = false;
   double t = 0.0;                   ///< time of the newest sample used: the time of state() [s]
   double duration = 0.0;            ///< time spanned by the samples used [s]
   std::size_t num_samples = 0;      ///< finite samples used

@@ -64,6 +64,8 @@ class BagReader : public MessageSource {
   bool next(SensorMessage& out) override;
 
   const BagReadStats& stats() const;
+  /// Whether the bag has the configured topic of this sensor (with the right type).
+  bool hasSensor(SensorMessage::Kind kind) const;
   /// The layout detected on the lidar topic (after the first cloud has been decoded).
   const PointCloudLayout* lidarLayout() const;
 

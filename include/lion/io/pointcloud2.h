@@ -59,7 +59,7 @@ struct PointCloudDecodeOptions {
   std::string time_field = "auto";  ///< "auto" or a field name; "none" ignores time fields
   double min_range = 0.0;           ///< [m], points closer are dropped (0 = keep)
   double max_range = 1e9;           ///< [m]
-  bool derive_time_from_azimuth = true;
+  bool derive_time_from_azimuth = false;
   double sweep_period = 0.1;        ///< for azimuth-derived times [s]
   /// Spin direction for azimuth-derived times, seen from above (+z): Velodyne spins
   /// clockwise. The first point of the cloud is taken as the start of the sweep (dt = 0).

@@ -72,6 +72,9 @@ class Gicp {
                                                   const Pose& T_W_source) const;
 
   const GicpConfig& config() const { return config_; }
+  /// The nearest-neighbour radius of the next alignments [m] (> 0; an adaptive threshold
+  /// sets it per scan; the config's value until then).
+  void setMaxCorrespondenceDistance(double d);
 
  private:
   template <class Target>

@@ -1,0 +1,24 @@
+#pragma once
+/// The one-line verdict that ends a run's summary: can the trajectory be trusted? ERROR
+/// when part of it is not an estimate from the lidar (never initialized, no IMU, dead
+/// reckoning longer than health.max_dead_reckoning, keyframe starvation); WARN for what a
+/// user should look at (a moving start, implausible motion, smoother restarts, scans
+/// without a lidar factor or GICP failures above 5 % of the keyframes); OK otherwise, with the share
+/// of keyframes a lidar factor constrains.
+#include <string>
+
+#include "lion/config/estimator_config.h"
+#include "lion/core/types.h"
+#include "lion/estimator/estimator.h"
+
+namespace lion {
+
+struct RunVerdict {
+  HealthState level = HealthState::kOk;   ///< kOk, kWarn or kError
+  std::string text;                       ///< "OK: ...", "WARN: ...", "ERROR: ..."; reasons joined by "; "
+};
+
+/// The verdict on a finished run (Estimator::summary() after finish()).
+RunVerdict judgeRun(const EstimatorSummary& summary, const HealthConfig& health);
+
+}  // namespace lion
