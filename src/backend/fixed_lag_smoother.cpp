@@ -167,7 +167,9 @@ std::unique_ptr<ceres::LossFunction> FixedLagSmoother::lidarLoss() const {
 
 bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t) {
   if (!usableLidarMeasurement(m.T_Lprev_Lcurr, m.information)) {
-    spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored", t);
+    if (input_log_.allow(t)) {
+      spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored{}", t, input_log_.suppressedNote());
+    }
     return false;
   }
   addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, m.information / config_.lidar_covariance_scale),
@@ -177,7 +179,9 @@ bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from,
 
 bool FixedLagSmoother::addLidarMapFactor(const LidarMapMeasurement& m, Keyframe& cur) {
   if (!usableLidarMeasurement(m.T_W_L, m.information)) {
-    spdlog::warn("FixedLagSmoother: lidar map measurement at t={:.6f} is not finite/symmetric; ignored", cur.t);
+    if (input_log_.allow(cur.t)) {
+      spdlog::warn("FixedLagSmoother: lidar map measurement at t={:.6f} is not finite/symmetric; ignored{}", cur.t, input_log_.suppressedNote());
+    }
     return false;
   }
   addFactor(FactorKind::kLidar, makeLidarMapFactor(m.T_W_L, m.information / config_.lidar_covariance_scale),
@@ -195,7 +199,9 @@ void FixedLagSmoother::addLinkFactors(const std::vector<LidarLink>& links, Keyfr
       }
     }
     if (!from) {
-      spdlog::warn("FixedLagSmoother: lidar link from t={:.6f} ignored: no such keyframe in the window", link.t_from);
+      if (input_log_.allow(link.t_from)) {
+        spdlog::warn("FixedLagSmoother: lidar link from t={:.6f} ignored: no such keyframe in the window{}", link.t_from, input_log_.suppressedNote());
+      }
       ++res.links_ignored;
     } else if (addLidarFactor(link.measurement, *from, cur, cur.t)) {
       ++res.links_added;
@@ -207,7 +213,9 @@ void FixedLagSmoother::addLinkFactors(const std::vector<LidarLink>& links, Keyfr
 
 void FixedLagSmoother::addWheelFactor(const WheelVelocityMeasurement& wheel, Keyframe& cur) {
   if (!wheel.v_B.allFinite() || !wheel.information.allFinite()) {
-    spdlog::warn("FixedLagSmoother: wheel measurement at t={:.6f} is not finite; ignored", cur.t);
+    if (input_log_.allow(cur.t)) {
+      spdlog::warn("FixedLagSmoother: wheel measurement at t={:.6f} is not finite; ignored{}", cur.t, input_log_.suppressedNote());
+    }
     return;
   }
   addFactor(FactorKind::kWheel, makeWheelFactor(wheel), {cur.pose, cur.speed_bias});
@@ -222,8 +230,10 @@ std::string FixedLagSmoother::keyframeInputError(double t, const Preintegration&
   // not span the keyframe interval means the caller integrated the wrong samples.
   const double mismatch = std::abs(preint.deltaTime() - (t - t_prev));
   if (mismatch > 0.01 + 0.1 * (t - t_prev)) {
-    spdlog::warn("FixedLagSmoother: pre-integration covers {:.4f} s but keyframes are {:.4f} s apart",
-                 preint.deltaTime(), t - t_prev);
+    if (input_log_.allow(t)) {
+      spdlog::warn("FixedLagSmoother: pre-integration covers {:.4f} s but keyframes are {:.4f} s apart{}",
+                   preint.deltaTime(), t - t_prev, input_log_.suppressedNote());
+    }
   }
   return "";
 }
@@ -253,7 +263,9 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
   const auto t_start = std::chrono::steady_clock::now();
   SmootherResult res;
   auto reject = [&](const std::string& why) {
-    spdlog::warn("FixedLagSmoother: keyframe at t={:.6f} rejected: {}", t, why);
+    if (solve_log_.allow(t)) {
+      spdlog::warn("FixedLagSmoother: keyframe at t={:.6f} rejected: {}{}", t, why, solve_log_.suppressedNote());
+    }
     res.ok = false;
     res.message = why;
     res.latest = latest();
@@ -340,7 +352,10 @@ SmootherResult FixedLagSmoother::solve() {
   const ceres::Solver::Summary summary = runSolver(problem, config_);
   res.solver = solverReport(summary, statesFinite());
   if (!res.solver.usable) {
-    spdlog::warn("FixedLagSmoother: solve not usable ({}); keeping the initial guess", summary.message);
+    if (solve_log_.allow(window_.back()->t)) {
+      spdlog::warn("FixedLagSmoother: solve not usable ({}); keeping the initial guess{}", summary.message,
+                   solve_log_.suppressedNote());
+    }
     restoreStates(before);
     res.message = "solver failed: " + summary.message;
   }
@@ -385,7 +400,9 @@ void FixedLagSmoother::readPoseCovariance(const ceres::Covariance& covariance, b
     res.covariance = A * Mat6(C) * A.transpose();
     res.covariance_valid = res.covariance.allFinite();
   } else {
-    spdlog::warn("FixedLagSmoother: covariance of the latest pose could not be computed");
+    if (solve_log_.allow(window_.back()->t)) {
+      spdlog::warn("FixedLagSmoother: covariance of the latest pose could not be computed{}", solve_log_.suppressedNote());
+    }
   }
 }
 
@@ -396,7 +413,9 @@ void FixedLagSmoother::readExtrinsicCovariance(const ceres::Covariance& covarian
     res.extrinsic_covariance = Mat6(C);  // tangent [phi; rho]: rho is the translation in B
     res.extrinsic_covariance_valid = res.extrinsic_covariance.allFinite();
   } else {
-    spdlog::warn("FixedLagSmoother: covariance of the extrinsic could not be computed");
+    if (solve_log_.allow(window_.back()->t)) {
+      spdlog::warn("FixedLagSmoother: covariance of the extrinsic could not be computed{}", solve_log_.suppressedNote());
+    }
   }
 }
 

@@ -1,3 +1,4 @@
+#include "lion/core/log_limiter.h"
 #include "lion/backend/imu_factor.h"
 
 #include <spdlog/spdlog.h>
@@ -18,8 +19,11 @@ Mat15 sqrtInverse(const Mat15& cov) {
   Vec15 ev = es.eigenvalues();
   const double floor = std::max(1e-30, 1e-15 * ev.maxCoeff());
   if (ev.minCoeff() <= floor) {
-    spdlog::warn("ImuFactor: pre-integration covariance not positive definite (min eigenvalue {:.3g}); clamped",
-                 ev.minCoeff());
+    static LogLimiter log(3, 1000.0);
+    if (log.allowCounted()) {
+      spdlog::warn("ImuFactor: pre-integration covariance not positive definite (min eigenvalue {:.3g}); clamped{}",
+                   ev.minCoeff(), log.suppressedNote());
+    }
   }
   for (int k = 0; k < 15; ++k) ev[k] = 1.0 / std::sqrt(std::max(ev[k], floor));
   // S = diag(1/sqrt(lambda)) U^T satisfies S^T S = cov^-1.

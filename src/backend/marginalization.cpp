@@ -1,3 +1,4 @@
+#include "lion/core/log_limiter.h"
 #include "lion/backend/marginalization.h"
 
 #include <spdlog/spdlog.h>
@@ -109,7 +110,10 @@ NormalEquations linearize(const std::vector<FactorRef>& factors, const ColumnLay
   std::vector<Eigen::MatrixXd> J;
   for (const FactorRef& f : factors) {
     if (!evaluateTangent(f, r, J)) {
-      spdlog::warn("marginalize: a factor could not be evaluated; its information is dropped");
+      static LogLimiter log(3, 1000.0);
+      if (log.allowCounted()) {
+        spdlog::warn("marginalize: a factor could not be evaluated; its information is dropped{}", log.suppressedNote());
+      }
       continue;
     }
     for (std::size_t a = 0; a < f.blocks.size(); ++a) {

@@ -42,6 +42,15 @@ bool LogLimiter::allow(double t) {
   return true;
 }
 
+bool LogLimiter::allowCounted() {
+  double n = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    n = static_cast<double>(occurrences_ + 1);
+  }
+  return allow(n);
+}
+
 std::string LogLimiter::suppressedNote() const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (note_count_ == 0) return "";

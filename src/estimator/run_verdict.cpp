@@ -41,7 +41,9 @@ RunVerdict judgeRun(const EstimatorSummary& s, const HealthConfig& c) {
     warnings.push_back("the start's mean angular rate, taken as gyro bias, exceeds init.max_gyro_bias: was it turning?");
   }
   if (h.implausible_motion > 0) {
-    warnings.push_back(fmt("%.0f keyframe(s) with implausible motion (fastest %.1f m/s, largest acceleration %.1f m/s^2)",
+    // A few implausible keyframes are a glitch; more than 1 % means the estimate is wrong.
+    const bool many = static_cast<double>(h.implausible_motion) > 0.01 * static_cast<double>(std::max<std::size_t>(1, s.keyframes));
+    (many ? errors : warnings).push_back(fmt("%.0f keyframe(s) with implausible motion (fastest %.1f m/s, largest acceleration %.1f m/s^2)",
                            static_cast<double>(h.implausible_motion), h.max_speed, h.max_acceleration));
   }
   if (s.smoother_restarts > 0) {

@@ -1,3 +1,4 @@
+#include "lion/core/log_limiter.h"
 #include "lion/imu/imu_propagator.h"
 
 #include <spdlog/spdlog.h>
@@ -81,8 +82,10 @@ PropagateStatus ImuPropagator::propagate(const ImuSample& s) {
   omega_B_ = s.omega_B - bias_.gyro;
   last_ = s;
   if (ImuGapRule{options_.max_dt}.isGap(dt)) {
-    spdlog::warn("ImuPropagator: {:.3f} s between IMU samples at t = {:.6f} (max {:.3f} s); integrated best-effort", dt,
-                 s.t, options_.max_dt);
+    if (gap_log_.allow(s.t)) {
+      spdlog::warn("ImuPropagator: {:.3f} s between IMU samples at t = {:.6f} (max {:.3f} s); integrated best-effort{}",
+                   dt, s.t, options_.max_dt, gap_log_.suppressedNote());
+    }
     return PropagateStatus::kGap;
   }
   return PropagateStatus::kOk;

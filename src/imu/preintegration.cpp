@@ -1,3 +1,4 @@
+#include "lion/core/log_limiter.h"
 #include "lion/imu/preintegration.h"
 
 #include <spdlog/spdlog.h>
@@ -22,8 +23,11 @@ void Preintegration::reset(const ImuBias& bias_linearization) {
 
 void Preintegration::integrate(const Vec3& acc_B, const Vec3& omega_B, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt) || !finite(acc_B) || !finite(omega_B)) {
-    spdlog::warn("Preintegration::integrate: ignoring invalid IMU interval (dt = {} s, finite acc/gyro: {}/{})", dt,
-                 finite(acc_B), finite(omega_B));
+    static LogLimiter log(3, 1000.0);
+    if (log.allowCounted()) {
+      spdlog::warn("Preintegration::integrate: ignoring invalid IMU interval (dt = {} s, finite acc/gyro: {}/{}){}", dt,
+                   finite(acc_B), finite(omega_B), log.suppressedNote());
+    }
     return;
   }
   const Vec3 a = acc_B - bias_lin_.acc;

@@ -54,3 +54,16 @@ TEST(LogLimiter, TimeGoingBackStillOpensAnInterval) {
 
 }  // namespace
 }  // namespace lion
+
+namespace lion {
+namespace {
+
+TEST(LogLimiter, CountedWithoutDataTime) {
+  LogLimiter lim(2, 100.0);  // the burst, then every 100th occurrence
+  int logged = 0;
+  for (int i = 0; i < 1000; ++i) logged += lim.allowCounted() ? 1 : 0;
+  EXPECT_EQ(logged, 2 + 9);  // occurrences 1, 2, then 102, 202, ..., 902
+}
+
+}  // namespace
+}  // namespace lion

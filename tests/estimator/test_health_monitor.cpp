@@ -69,6 +69,14 @@ TEST(RunVerdict, OkWarnError) {
   EXPECT_EQ(v.level, HealthState::kError);
   EXPECT_NE(v.text.find("237.0 s without a lidar factor"), std::string::npos) << v.text;
   EXPECT_NE(v.text.find("initialized while moving"), std::string::npos) << v.text;
+  // Implausible motion: a glitch on 5 of 1000 keyframes is a WARN, on 20 an ERROR.
+  EstimatorSummary m;
+  m.initialized = true;
+  m.keyframes = 1000;
+  m.health.implausible_motion = 5;
+  EXPECT_EQ(judgeRun(m, c).level, HealthState::kWarn);
+  m.health.implausible_motion = 20;
+  EXPECT_EQ(judgeRun(m, c).level, HealthState::kError);
   EstimatorSummary none;
   none.no_imu = true;
   EXPECT_EQ(judgeRun(none, c).level, HealthState::kError);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "lion/backend/lidar_factor.h"
+#include "lion/core/log_limiter.h"
 #include "lion/backend/linear_prior.h"
 #include "lion/backend/pose_manifold.h"
 #include "lion/backend/smoother_types.h"
@@ -75,6 +76,7 @@ class FixedLagSmoother {
   const SmootherConfig& config() const { return config_; }
 
  private:
+  mutable LogLimiter input_log_, solve_log_;  ///< rate limits of its warnings (bad measurements; solver, covariance)
   struct Keyframe {
     double t = 0.0;
     double pose[7];        ///< T_W_B: [qx qy qz qw tx ty tz]

@@ -21,6 +21,9 @@ class LogLimiter {
   /// Counts one occurrence at data time t [s]; true when it is to be logged. A t that is
   /// not finite counts but never opens a new interval (only the burst logs it).
   bool allow(double t);
+  /// For a message without a data time: the occurrence number stands for the time, so
+  /// after the burst one in `interval` occurrences is logged.
+  bool allowCounted();
   /// For the message just allowed: "" when nothing was suppressed before it, else
   /// " (N similar messages suppressed)".
   std::string suppressedNote() const;

@@ -1,8 +1,9 @@
 #pragma once
 /// The one-line verdict that ends a run's summary: can the trajectory be trusted? ERROR
 /// when part of it is not an estimate from the lidar (never initialized, no IMU, dead
-/// reckoning longer than health.max_dead_reckoning, keyframe starvation); WARN for what a
-/// user should look at (a moving start, implausible motion, smoother restarts, scans
+/// reckoning longer than health.max_dead_reckoning, keyframe starvation, implausible motion
+/// on more than 1 % of the keyframes); WARN for what a user should look at (a moving start,
+/// a few implausible keyframes, smoother restarts, scans
 /// without a lidar factor or GICP failures above 5 % of the keyframes); OK otherwise, with the share
 /// of keyframes a lidar factor constrains.
 #include <string>

@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 
+#include "lion/core/log_limiter.h"
 #include "lion/core/types.h"
 #include "lion/imu/imu_limits.h"
 #include "lion/imu/nav_state.h"
@@ -83,6 +84,7 @@ class ImuPropagator {
 
  private:
   ImuPropagatorOptions options_;
+  LogLimiter gap_log_;                 ///< rate limit of the gap warning
   bool initialized_ = false;
   double start_t_ = 0.0;
   ImuBias bias_;
