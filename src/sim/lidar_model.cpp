@@ -28,7 +28,7 @@ double rayBoxEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi)
 }  // namespace
 
 LidarModel::LidarModel(const LidarModelConfig& config, const Pose& T_B_L, std::uint64_t seed, double t_start)
-    : config_(config), spec_(lidarSpec(config.model, config.rate)), T_B_L_(T_B_L), rng_(deriveSeed(seed, "lidar")) {
+    : config_(config), spec_(lidarSpec(config.model, config.rate, config.columns)), T_B_L_(T_B_L), rng_(deriveSeed(seed, "lidar")) {
   max_range_ = config_.max_range > 0.0 ? config_.max_range : spec_.max_range;
   t_ref_ = t_start;
   phase_ = rng_.uniform(0.0, spec_.firing_period);
@@ -64,6 +64,13 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
   LidarScan scan;
   scan.stamp = firingTime(k_begin);
   scan.time_source = PointTimeSource::kMeasured;
+  const bool compensate = config_.motion_compensated;
+  Pose T_L0_M = Pose::Identity();
+  if (compensate) {
+    scan.time_source = PointTimeSource::kNone;
+    T_L0_M = (T_M_B(scan.stamp) * T_B_L_).inverse();
+    col_T_L0_L_.resize(n_cols);
+  }
 
   // Nominal beam directions in L of every ray (the reported direction), and the rays cast
   // in M (jittered direction, from the lidar pose at the column's firing time).
@@ -95,6 +102,7 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
     const double az = kTwoPi * (rev - std::floor(rev));  // encoder angle, clockwise from x_L
     const double ca = std::cos(az), sa = std::sin(az);
     const Pose T_M_L = T_M_B(t) * T_B_L_;
+    if (compensate) col_T_L0_L_[c] = T_L0_M * T_M_L;
     const Eigen::Vector3f origin = T_M_L.translation().cast<float>();
     const Mat3 R_M_L = T_M_L.linear();
     for (std::size_t r = 0; r < n_rings; ++r) {
@@ -152,8 +160,14 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
     const double r_meas = noisy ? range + config_.range_noise * n_range : range;
     if (r_meas <= 0.0) continue;
     LidarPoint p;
-    p.p_L = dir_L[i] * static_cast<float>(r_meas);
-    p.dt = col_dt[i / n_rings];
+    if (compensate) {
+      // Deskewed: the point in the lidar frame at the stamp, from its column's exact pose.
+      p.p_L = (col_T_L0_L_[i / n_rings] * (dir_L[i].cast<double>() * r_meas)).cast<float>();
+      p.dt = 0.0f;
+    } else {
+      p.p_L = dir_L[i] * static_cast<float>(r_meas);
+      p.dt = col_dt[i / n_rings];
+    }
     p.ring = static_cast<std::uint16_t>(i % n_rings);
     const double intensity = 100.0 * refl * (0.3 + 0.7 * cos_inc) + (noisy ? 2.5 * n_int : 0.0);
     p.intensity = static_cast<float>(std::clamp(intensity, 0.0, 255.0));

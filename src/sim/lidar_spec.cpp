@@ -17,7 +17,7 @@ std::string LidarModelConfig::validate() const {
   return "";
 }
 
-LidarSpec lidarSpec(const std::string& model, double rate) {
+LidarSpec lidarSpec(const std::string& model, double rate, int columns) {
   LidarSpec s;
   s.name = model;
   if (model == "vlp16") {
@@ -31,9 +31,25 @@ LidarSpec lidarSpec(const std::string& model, double rate) {
     for (int i = 0; i < 64; ++i) s.elevations.push_back((-16.6 + 33.2 * i / 63.0) * kDeg);
     s.firing_period = 1.0 / (1024.0 * rate);
     s.max_range = 120.0;
+  } else if (model == "os0-64" || model == "os0-128") {
+    // Ouster OS0 (wide view): 64 or 128 rings evenly over 90 deg (-45..+45), 1024 columns
+    // per revolution, about 50 m range.
+    const int n = model == "os0-64" ? 64 : 128;
+    for (int i = 0; i < n; ++i) s.elevations.push_back((-45.0 + 90.0 * i / (n - 1.0)) * kDeg);
+    s.firing_period = 1.0 / (1024.0 * rate);
+    s.max_range = 50.0;
+  } else if (model == "hdl64") {
+    // Velodyne HDL-64E: upper block of 32 lasers from +2.0 to -8.33 deg (1/3 deg apart),
+    // lower block of 32 from -8.83 to -24.8 deg (about 0.52 deg apart): 26.8 deg; a firing
+    // (all 64 lasers) every 48 us: 0.173 deg azimuth step at 10 Hz (2083 columns), 120 m.
+    for (int i = 31; i >= 0; --i) s.elevations.push_back((-8.83 - (24.8 - 8.83) * i / 31.0) * kDeg);
+    for (int i = 31; i >= 0; --i) s.elevations.push_back((2.0 - i / 3.0) * kDeg);
+    s.firing_period = 48.0e-6;
+    s.max_range = 120.0;
   } else {
-    throw std::invalid_argument("unknown lidar model '" + model + "' (vlp16 | os1-64)");
+    throw std::invalid_argument("unknown lidar model '" + model + "' (vlp16 | os1-64 | os0-64 | os0-128 | hdl64)");
   }
+  if (columns > 0) s.firing_period = 1.0 / (static_cast<double>(columns) * rate);
   return s;
 }
 

@@ -85,7 +85,17 @@ const std::vector<int>& WorldField::binSolid(double x, double y) const {
 }
 
 double WorldField::floorHeight(double x, double y) const {
+  if (!layout_.smooth.empty()) return roughWeight(x, y) * (floor_undulation_.eval2(x, y) + floor_bumps_.eval2(x, y));
   return floor_undulation_.eval2(x, y) + floor_bumps_.eval2(x, y);
+}
+
+double WorldField::roughWeight(double x, double y) const {
+  if (layout_.smooth.empty()) return 1.0;
+  const Eigen::Vector2d p(x, y);
+  double d = std::numeric_limits<double>::infinity();
+  for (const Shape2& s : layout_.smooth) d = std::min(d, s.signedDistance(p));
+  const double u = std::clamp(d / layout_.smooth_fade, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
 }
 
 double WorldField::baseWalls(double x, double y, double z_rel) const {
@@ -102,6 +112,7 @@ double WorldField::baseWalls(double x, double y, double z_rel) const {
 double WorldField::evalWalls(double x, double y, double z) const {
   const double v = baseWalls(x, y, z - floorHeight(x, y));
   if (std::abs(v) >= noise_bound_ + 2.0 * cell_ || wall_noise_.amplitude <= 0.0) return v;  // as in sample()
+  if (!layout_.smooth.empty()) return v + roughWeight(x, y) * wall_noise_.eval3(x, y, z);
   return v + wall_noise_.eval3(x, y, z);
 }
 
@@ -131,10 +142,18 @@ ScalarGrid WorldField::sample() const {
       const double x = g.origin.x() + cell_ * i, y = g.origin.y() + cell_ * j;
       if (binFree(x, y).empty()) continue;  // deep rock
       const double fl = floorHeight(x, y);
+      const bool weighted = !layout_.smooth.empty();
+      const double w = weighted ? roughWeight(x, y) : 1.0;
       for (int k = 1; k + 1 < g.nz; ++k) {
         const double z = g.origin.z() + cell_ * k;
         double v = baseWalls(x, y, z - fl);
-        if (std::abs(v) < skip && wall_noise_.amplitude > 0.0) v += wall_noise_.eval3(x, y, z);
+        if (std::abs(v) < skip && wall_noise_.amplitude > 0.0) {
+          if (weighted) {
+            if (w > 0.0) v += w * wall_noise_.eval3(x, y, z);
+          } else {
+            v += wall_noise_.eval3(x, y, z);
+          }
+        }
         v = std::max(v, fl - z);
         g.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(g.nx) * (j + static_cast<std::size_t>(g.ny) * k)] =
             static_cast<float>(v);

@@ -85,11 +85,29 @@ PlanarMotion followRoute(const Route& route, const SpeedProfile& speeds, const R
       double v_des = speeds.at(s_prog);
       const double turn_ahead = std::abs(wrapAngle(path.headingAt(s_prog + 2.5) - path.headingAt(s_prog)));
       if (turn_ahead > 0.3) v_des = std::min(v_des, std::max(robot.corner_speed, v_des * (1.0 - (turn_ahead - 0.3))));
+      if (robot.corner_preview > 0.0) {
+        // Brake ahead so that sharp turns further on are reached at corner speed.
+        const double a_brake = 0.8 * robot.max_accel, v_leg = v_des;
+        for (double d = 1.0; d <= robot.corner_preview && s_prog + d < s_stop; d += 1.0) {
+          const double turn = std::abs(wrapAngle(path.headingAt(s_prog + d + 2.5) - path.headingAt(s_prog + d)));
+          if (turn <= 0.3) continue;
+          const double vc = std::max(robot.corner_speed, v_leg * (1.0 - (turn - 0.3)));
+          v_des = std::min(v_des, std::sqrt(vc * vc + 2.0 * a_brake * d));
+        }
+      }
       const double c = std::cos(err);
-      v_des *= std::abs(err) > 1.0 ? 0.0 : c * c;
+      if (robot.min_turn_radius > 0.0) {
+        v_des *= std::max(0.3, c > 0.0 ? c * c : 0.0);  // a car slows for a large heading error, but keeps rolling
+      } else {
+        v_des *= std::abs(err) > 1.0 ? 0.0 : c * c;
+      }
       const double brake = std::sqrt(2.0 * 0.8 * robot.max_accel * std::max(0.0, (stop_p - pos).norm() - 0.02));
       v_des = std::min(v_des, std::max(brake, 0.05));
-      const double w_des = std::clamp(robot.heading_gain * err, -robot.max_yaw_rate, robot.max_yaw_rate);
+      double w_des = std::clamp(robot.heading_gain * err, -robot.max_yaw_rate, robot.max_yaw_rate);
+      if (robot.min_turn_radius > 0.0) {
+        const double w_lim = std::abs(st.v) / robot.min_turn_radius;
+        w_des = std::clamp(w_des, -w_lim, w_lim);
+      }
       st.v = approach(st.v, v_des, robot.max_accel * dt);
       st.omega = approach(st.omega, w_des, robot.max_yaw_accel * dt);
       st.yaw += st.omega * dt;

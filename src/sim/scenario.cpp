@@ -17,6 +17,7 @@ std::string Scenario::validate() const {
   for (char c : name) {
     if (c == '/' || c == '\\' || c == ' ') return "name must be usable as a file name (no '/', '\\' or spaces)";
   }
+  if (platform == "handheld" && wheel.enabled) return "a handheld rig has no wheel odometry: set wheel.enabled: false";
   return "";
 }
 

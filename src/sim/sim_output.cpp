@@ -28,6 +28,11 @@ LionConfig calibrationConfig(const Simulator& sim) {
   if (sc.lidar.max_range > 0.0) c.lidar.max_range = sc.lidar.max_range;
   c.lidar.rate = sc.lidar.rate;
   c.lidar.time_field = LidarTimeField::kTime;
+  if (sc.lidar.motion_compensated) {
+    // Deskewed clouds without a time field: every point belongs to the stamp.
+    c.lidar.time_field = LidarTimeField::kNone;
+    c.lidar.derive_time_from_azimuth = false;
+  }
   c.wheel.speed_noise = pos(sc.wheel.noiseless ? 0.0 : sc.wheel.speed_noise);
   c.wheel.yaw_rate_noise = pos(sc.wheel.noiseless ? 0.0 : sc.wheel.yaw_rate_noise);
   c.extrinsics.T_B_L = PoseConfig::fromPose(sim.T_B_L());

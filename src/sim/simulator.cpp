@@ -30,7 +30,7 @@ struct Simulator::Impl {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   double tImu() const { return options.imu ? t_start + static_cast<double>(k_imu) / scenario.imu.rate : kInf; }
-  double tWheel() const { return options.wheel ? t_start + static_cast<double>(k_wheel) / scenario.wheel.rate : kInf; }
+  double tWheel() const { return options.wheel && scenario.wheel.enabled ? t_start + static_cast<double>(k_wheel) / scenario.wheel.rate : kInf; }
   double tGt() const { return options.ground_truth ? t_start + static_cast<double>(k_gt) / scenario.ground_truth_rate : kInf; }
   double tLidar() const { return options.lidar && lidar->nextSweepEnd() <= t_end ? lidar->nextStamp() : kInf; }
 
@@ -47,7 +47,11 @@ struct Simulator::Impl {
     const PlanarMotion motion =
         planMotion(route, scenario.route, scenario.robot, std::max(duration, scenario.duration), motion_rng);
     Rng terrain_rng(deriveSeed(motion_seed, "terrain"));
-    gt = followTerrain(motion, world.get(), scenario.robot, t_start, terrain_rng);
+    if (scenario.platform == "handheld") {
+      gt = followHandheld(motion, world.get(), scenario.handheld, t_start, terrain_rng);
+    } else {
+      gt = followTerrain(motion, world.get(), scenario.robot, t_start, terrain_rng);
+    }
     imu = std::make_unique<ImuModel>(scenario.imu, options.seed);
     b_a0 = imu->accelBias();
     b_g0 = imu->gyroBias();

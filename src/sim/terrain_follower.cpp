@@ -88,6 +88,27 @@ GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* wor
   // 2. Control points at the planar samples: terrain interpolated, vibration added, and
   //    the IMU lifted above the contact plane along the body z axis.
   const Vibration vz = makeVibration(robot, rng), vp = makeVibration(robot, rng), vr = makeVibration(robot, rng);
+  // Body pitch under braking/acceleration and roll in turns (a car on its suspension): a
+  // critically damped second-order response to the longitudinal and lateral acceleration.
+  const bool body = robot.body_pitch_per_accel > 0.0 || robot.body_roll_per_lateral_accel > 0.0;
+  std::vector<double> body_pitch, body_roll;
+  if (body) {
+    body_pitch.assign(n, 0.0);
+    body_roll.assign(n, 0.0);
+    const double wn = 2.0 * kPi * robot.body_frequency, dt = motion.dt;
+    double p = 0.0, pd = 0.0, r = 0.0, rd = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double a_long = (ps[i].v - ps[i - 1].v) / dt, a_lat = ps[i].v * ps[i].omega;
+      const double p_target = -robot.body_pitch_per_accel * a_long;        // nose down when braking
+      const double r_target = robot.body_roll_per_lateral_accel * a_lat;   // leans outwards (left up in a left turn)
+      pd += dt * (wn * wn * (p_target - p) - 2.0 * wn * pd);
+      rd += dt * (wn * wn * (r_target - r) - 2.0 * wn * rd);
+      p += dt * pd;
+      r += dt * rd;
+      body_pitch[i] = p;
+      body_roll[i] = r;
+    }
+  }
   std::vector<Vec6> control(n);
   const auto terrainAt = [&](long k) { return terrain[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(terrain.size()) - 1))]; };
   for (std::size_t i = 0; i < n; ++i) {
@@ -96,8 +117,12 @@ GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* wor
     const TerrainSample a = terrainAt(k - 1), b = terrainAt(k), c = terrainAt(k + 1), d = terrainAt(k + 2);
     const double t = motion.dt * static_cast<double>(i);
     const double amp = std::min(std::abs(ps[i].v), 1.5);  // vibration grows with speed
-    const double pitch = catmullRom(a.pitch, b.pitch, c.pitch, d.pitch, u) + robot.vibration_angle * amp * vp.eval(t);
-    const double roll = catmullRom(a.roll, b.roll, c.roll, d.roll, u) + robot.vibration_angle * amp * vr.eval(t);
+    double pitch = catmullRom(a.pitch, b.pitch, c.pitch, d.pitch, u) + robot.vibration_angle * amp * vp.eval(t);
+    double roll = catmullRom(a.roll, b.roll, c.roll, d.roll, u) + robot.vibration_angle * amp * vr.eval(t);
+    if (body) {
+      pitch += body_pitch[i];
+      roll += body_roll[i];
+    }
     const double zc = catmullRom(a.z, b.z, c.z, d.z, u) + robot.vibration_z * amp * vz.eval(t);
     const Vec3 up = SplineTrajectory::eulerToRotation(ps[i].yaw, pitch, roll).col(2);
     const Vec3 p = Vec3(ps[i].x, ps[i].y, zc) + robot.imu_height * up;

@@ -38,12 +38,26 @@ std::string PropsSpec::validate() const {
   return "";
 }
 
+std::string StreetSpec::validate() const {
+  if (building_length_max < building_length_min) return "building_length_max must not be below building_length_min";
+  if (building_depth_max < building_depth_min) return "building_depth_max must not be below building_depth_min";
+  if (building_height_max < building_height_min) return "building_height_max must not be below building_height_min";
+  if (gap_max < gap_min) return "gap_max must not be below gap_min";
+  if (2.0 * (sidewalk_width + 3.0) > std::min(block_length, block_width)) return "the blocks are too small for their sidewalks";
+  return "";
+}
+
 std::string WorldSpec::validate() const {
+  if (kind == "street") return "";  // built from boxes, not meshed from a field
+  if (kind == "office-tunnel") {
+    if (const std::string p = officeTunnelProblem(office, tiles); !p.empty()) return p;
+  }
   // A tunnel must span several meshing cells, or walls and pillars alias away.
   double smallest = 0.0;
   if (kind == "tiles") smallest = std::min(tiles.tunnel_width, tiles.tunnel_height);
   if (kind == "mine") smallest = std::min(mine.entry_width, mine.height);
   if (kind == "office") smallest = office.corridor_width;
+  if (kind == "office-tunnel") smallest = std::min({office.corridor_width, tiles.tunnel_width, tiles.tunnel_height});
   if (cell_size * 4.0 > smallest) {
     return "cell_size " + std::to_string(cell_size) + " m is too coarse for a " + std::to_string(smallest) +
            " m tunnel/corridor (at most a quarter of it)";

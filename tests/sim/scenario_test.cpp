@@ -62,7 +62,7 @@ TEST(Scenario, ArchCoalMineShaftIsDegenerateIntersectionIsNot) {
 TEST(Scenario, UnknownKeysAndBadValuesAreErrors) {
   EXPECT_THROW(loadScenarioString("name: x\nroute:\n  waypoint: [0, 0, 1, 1]\n"), ConfigError);
   EXPECT_THROW(loadScenarioString("name: x\nroute:\n  waypoints: [0, 0, 1]\n"), ConfigError);
-  EXPECT_THROW(loadScenarioString("name: x\nlidar:\n  model: hdl64\n"), ConfigError);
+  EXPECT_THROW(loadScenarioString("name: x\nlidar:\n  model: hdl32\n"), ConfigError);
   EXPECT_THROW(loadScenarioString("name: x\nroute:\n  waypoints: [0, 0, 1, 1]\n  start_still: 1\n"), ConfigError);
   EXPECT_NO_THROW(loadScenarioString("name: x\nroute:\n  waypoints: [0, 0, 1, 1]\n"));
 }

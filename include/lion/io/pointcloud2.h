@@ -94,7 +94,8 @@ LidarScan decodePointCloud(const RawPointCloud& cloud, const PointCloudLayout& l
                            const PointCloudDecodeOptions& options);
 
 /// Encodes a scan in the Velodyne driver layout (x y z intensity float32, ring uint16,
-/// time float32 seconds relative to the stamp).
+/// time float32 seconds relative to the stamp). A scan whose time_source is kNone (no
+/// per-point time, e.g. motion-compensated) is encoded without the time field.
 RawPointCloud encodeVelodyne(const LidarScan& scan);
 
 /// Checks that the field table is consistent with the sizes (datatypes known, every field

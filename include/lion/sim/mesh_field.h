@@ -32,6 +32,9 @@ class WorldField {
 
   /// Floor surface height under (x, y) [m] (z = 0 nominal).
   double floorHeight(double x, double y) const;
+  /// Weight of the rock noise and floor unevenness at (x, y): 1 without smooth regions (or
+  /// far from them), 0 inside them (Layout::smooth).
+  double roughWeight(double x, double y) const;
   /// Field value at a point [m]: < 0 in free space.
   double eval(double x, double y, double z) const;
   /// Field value without the floor bound (walls/roof/pillars only) [m].

@@ -73,6 +73,13 @@ struct Layout {
   bool rough = true;                  ///< rock (true) or smooth office walls (false)
   Material wall_material = Material::kRock;
   Material ceiling_material = Material::kRock;
+  /// Chained worlds (office-tunnel): 2-D regions of smooth construction in a rough world.
+  /// Rock noise and floor unevenness are 0 inside them and fade in over `smooth_fade` metres
+  /// outside; surfaces there get the smooth materials. Empty for single-kind worlds.
+  std::vector<Shape2> smooth;
+  double smooth_fade = 3.0;           ///< [m]
+  Material smooth_wall_material = Material::kWall;
+  Material smooth_ceiling_material = Material::kConcrete;
 };
 
 /// The layout of a (validated) spec, as World::build uses it: the same seed, the same layout.

@@ -19,4 +19,20 @@ std::vector<OfficeSegment> parseOfficeSegments(const std::vector<std::string>& s
 
 Layout buildOfficeLayout(const OfficeSpec& spec, std::uint64_t seed);
 
+/// The office's path: where it ends (its closed far end), the heading there, and one 2-D
+/// region per segment covering the segment with its rooms, recesses and side openings.
+struct OfficePath {
+  Eigen::Vector2d end = Eigen::Vector2d::Zero();
+  double heading = 0.0;                ///< [rad]
+  std::vector<Shape2> pieces;
+};
+OfficePath officePath(const OfficeSpec& spec);
+
+/// World kind office-tunnel (office_tunnel.cpp): the office, then the tile tunnel whose first
+/// tile of the first row starts (its west edge) at the office's end, centred on its axis
+/// (tiles.origin is ignored); rock noise and floor unevenness fade out towards the office.
+Layout buildOfficeTunnelLayout(const OfficeSpec& office, const TilesSpec& tiles, std::uint64_t seed);
+/// "" when the two fit together (the office ends heading +x, the first tile opens west).
+std::string officeTunnelProblem(const OfficeSpec& office, const TilesSpec& tiles);
+
 }  // namespace lion::sim

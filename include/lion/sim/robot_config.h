@@ -1,6 +1,9 @@
 #pragma once
-/// The simulated ground robot (Husky class, skid-steer): driving limits of the route
-/// follower, body geometry for terrain following, and vibration.
+/// The simulated ground vehicle: driving limits of the route follower, body geometry for
+/// terrain following, and vibration. The defaults are a Husky-class skid-steer robot; a car
+/// sets car speeds and limits, `corner_preview` (brake ahead of turns), `min_turn_radius` (no
+/// turning in place) and the body's pitch/roll response. For platform `handheld` only the
+/// follower limits (speeds, accelerations, yaw rates, lookahead, gain) apply.
 #include <string>
 
 #include "lion/config/field.h"
@@ -26,19 +29,29 @@ struct RobotConfig : cfg::Section {
   double vibration_angle = 0.003;   ///< roll/pitch vibration amplitude at 1 m/s [rad]
   double vibration_min_hz = 3.0;    ///< vibration frequencies are drawn in [min, max] [Hz]
   double vibration_max_hz = 9.0;    ///< [Hz]
+  /// Distance ahead [m] over which the follower brakes for sharp turns so that it reaches them
+  /// at corner_speed (braking at 0.8 max_accel). 0: only the turn within 2.5 m ahead slows it.
+  double corner_preview = 0.0;
+  /// Smallest turning radius [m]: the yaw rate is limited to speed / min_turn_radius and the
+  /// vehicle never stops to turn in place (a car). 0: skid-steer, turns in place when the
+  /// heading error exceeds 1 rad.
+  double min_turn_radius = 0.0;
+  double body_pitch_per_accel = 0.0;         ///< body pitch (nose down) per m/s^2 of braking [rad/(m/s^2)]
+  double body_roll_per_lateral_accel = 0.0;  ///< body roll (outwards) per m/s^2 of lateral acceleration [rad/(m/s^2)]
+  double body_frequency = 1.5;               ///< natural frequency of that (critically damped) response [Hz]
 
   template <class V>
   void visit(V& v) {
-    v("cruise_speed", cruise_speed, cfg::range(0.05, 3.0));
+    v("cruise_speed", cruise_speed, cfg::range(0.05, 40.0));
     v("speed_variation", speed_variation, cfg::range(0.0, 0.9));
-    v("leg_length", leg_length, cfg::range(1.0, 1000.0));
-    v("min_speed", min_speed, cfg::range(0.05, 3.0));
-    v("max_speed", max_speed, cfg::range(0.05, 3.0));
-    v("corner_speed", corner_speed, cfg::range(0.05, 3.0));
+    v("leg_length", leg_length, cfg::range(1.0, 10000.0));
+    v("min_speed", min_speed, cfg::range(0.05, 40.0));
+    v("max_speed", max_speed, cfg::range(0.05, 40.0));
+    v("corner_speed", corner_speed, cfg::range(0.05, 40.0));
     v("max_accel", max_accel, cfg::range(0.05, 5.0));
     v("max_yaw_rate", max_yaw_rate, cfg::range(0.05, 5.0));
     v("max_yaw_accel", max_yaw_accel, cfg::range(0.05, 20.0));
-    v("lookahead", lookahead, cfg::range(0.2, 10.0));
+    v("lookahead", lookahead, cfg::range(0.2, 50.0));
     v("heading_gain", heading_gain, cfg::range(0.1, 20.0));
     v("wheelbase", wheelbase, cfg::range(0.1, 5.0));
     v("track", track, cfg::range(0.1, 5.0));
@@ -47,6 +60,11 @@ struct RobotConfig : cfg::Section {
     v("vibration_angle", vibration_angle, cfg::range(0.0, 0.1));
     v("vibration_min_hz", vibration_min_hz, cfg::range(0.1, 50.0));
     v("vibration_max_hz", vibration_max_hz, cfg::range(0.1, 50.0));
+    v("corner_preview", corner_preview, cfg::range(0.0, 500.0));
+    v("min_turn_radius", min_turn_radius, cfg::range(0.0, 50.0));
+    v("body_pitch_per_accel", body_pitch_per_accel, cfg::range(0.0, 0.1));
+    v("body_roll_per_lateral_accel", body_roll_per_lateral_accel, cfg::range(0.0, 0.1));
+    v("body_frequency", body_frequency, cfg::range(0.1, 20.0));
   }
   std::string validate() const {
     if (max_speed < min_speed) return "max_speed must not be below min_speed";

@@ -7,6 +7,7 @@
 
 #include "lion/config/field.h"
 #include "lion/config/sensor_config.h"
+#include "lion/sim/handheld_motion.h"
 #include "lion/sim/imu_model.h"
 #include "lion/sim/lidar_model.h"
 #include "lion/sim/robot_config.h"
@@ -24,9 +25,14 @@ struct Scenario : cfg::Section {
   double ground_truth_rate = 100.0;     ///< [Hz]
   /// Mixed into the route and motion randomness (not the world's): runs of one world differ.
   int variant = 0;
+  /// What carries the sensors: `ground` (a wheeled vehicle on the floor: terrain follower,
+  /// `robot:` keys) or `handheld` (a walking person: 6-DoF gait and head motion,
+  /// `handheld:` keys; needs wheel.enabled: false).
+  std::string platform = "ground";
   WorldSpec world;
   RouteConfig route;
   RobotConfig robot;
+  HandheldConfig handheld;
   ImuModelConfig imu;
   WheelModelConfig wheel;
   LidarModelConfig lidar;
@@ -41,9 +47,11 @@ struct Scenario : cfg::Section {
     v("start_time", start_time, cfg::range(1.0e-3, 4.0e9));
     v("ground_truth_rate", ground_truth_rate, cfg::range(1.0, 10000.0));
     v("variant", variant, cfg::range(0, 1000000));
+    v("platform", platform, cfg::oneOf({"ground", "handheld"}));
     v("world", world);
     v("route", route);
     v("robot", robot);
+    v("handheld", handheld);
     v("imu", imu);
     v("wheel", wheel);
     v("lidar", lidar);

@@ -33,6 +33,7 @@ struct WheelModelConfig : cfg::Section {
   double slip_patch_max = 0.4;          ///< maximum wheel over-speed in a patch [-]
   double slip_patch_yaw_rate = 0.05;    ///< std of the yaw-rate error in a patch [rad/s]
   bool noiseless = false;               ///< exact body speed and yaw rate (oracle tests)
+  bool enabled = true;                  ///< false: the platform has no wheel odometry (no wheel messages, no bag topic)
 
   template <class V>
   void visit(V& v) {
@@ -50,6 +51,7 @@ struct WheelModelConfig : cfg::Section {
     v("slip_patch_max", slip_patch_max, cfg::range(0.0, 5.0));
     v("slip_patch_yaw_rate", slip_patch_yaw_rate, cfg::nonNegative());
     v("noiseless", noiseless);
+    v("enabled", enabled);
   }
   std::string validate() const {
     return slip_patch_max_length < slip_patch_min_length ? "slip_patch_max_length must not be below slip_patch_min_length" : "";

@@ -1,10 +1,13 @@
 #pragma once
 /// Description of a simulated world, read from the `world:` section of a scenario YAML
-/// (cfg::YamlReader: unknown keys are errors). Three kinds:
+/// (cfg::YamlReader: unknown keys are errors). Five kinds:
 ///  - tiles:  a grid of SubT-style tiles (straight, bend, T, 4-way, dead end, room);
 ///  - mine:   a room-and-pillar coal mine (entries x crosscuts around pillars, NIOSH-like);
 ///  - office: straight corridors joined at corners/rooms, with "features" segments (doors,
-///            recesses, side openings, furniture) and "plain" segments (smooth, featureless).
+///            recesses, side openings, furniture) and "plain" segments (smooth, featureless);
+///  - office-tunnel: the office of `office:` whose far end opens into the tile tunnel of
+///            `tiles:` (a building, then a rough tunnel; office_tunnel.cpp);
+///  - street: an outdoor town grid of blocks lined by buildings, for a car (street.h).
 /// All lengths in metres. W is z-up; the nominal floor is z = 0.
 #include <string>
 #include <vector>
@@ -154,23 +157,76 @@ struct PropsSpec : cfg::Section {
   std::string validate() const;
 };
 
+/// Town grid (kind street): blocks_x x blocks_y blocks separated by streets; see street.h.
+struct StreetSpec : cfg::Section {
+  int blocks_x = 4;                    ///< blocks along x
+  int blocks_y = 3;                    ///< blocks along y
+  double block_length = 110.0;         ///< [m] block extent along x (curb to curb)
+  double block_width = 80.0;           ///< [m] block extent along y
+  double street_width = 16.0;          ///< [m] curb to curb
+  double sidewalk_width = 3.0;         ///< [m] curb to the nearest possible facade
+  double setback_max = 4.0;            ///< [m] facades stand a further uniform [0, setback_max] back
+  double building_length_min = 12.0;   ///< [m] along the street
+  double building_length_max = 40.0;   ///< [m]
+  double building_depth_min = 10.0;    ///< [m] (at most half the block)
+  double building_depth_max = 25.0;    ///< [m]
+  double building_height_min = 6.0;    ///< [m]
+  double building_height_max = 30.0;   ///< [m]
+  double gap_probability = 0.25;       ///< chance of a gap before each building
+  double gap_min = 4.0;                ///< [m]
+  double gap_max = 15.0;               ///< [m]
+  double pole_spacing = 30.0;          ///< [m] street poles along every sidewalk (0: none)
+  double parked_car_spacing = 7.0;     ///< [m] parking slots along every curb (0: none)
+  double parked_car_probability = 0.3; ///< chance that a slot holds a car
+  std::vector<double> origin{0.0, 0.0};///< [m] W position of the intersection (0, 0) (south-west corner of the grid)
+  double margin = 150.0;               ///< [m] the ground reaches this far beyond the outer streets
+
+  template <class V>
+  void visit(V& v) {
+    v("blocks_x", blocks_x, cfg::range(1, 50));
+    v("blocks_y", blocks_y, cfg::range(1, 50));
+    v("block_length", block_length, cfg::range(20.0, 1000.0));
+    v("block_width", block_width, cfg::range(20.0, 1000.0));
+    v("street_width", street_width, cfg::range(4.0, 100.0));
+    v("sidewalk_width", sidewalk_width, cfg::range(0.5, 20.0));
+    v("setback_max", setback_max, cfg::range(0.0, 50.0));
+    v("building_length_min", building_length_min, cfg::range(4.0, 500.0));
+    v("building_length_max", building_length_max, cfg::range(4.0, 500.0));
+    v("building_depth_min", building_depth_min, cfg::range(3.0, 500.0));
+    v("building_depth_max", building_depth_max, cfg::range(3.0, 500.0));
+    v("building_height_min", building_height_min, cfg::range(2.0, 200.0));
+    v("building_height_max", building_height_max, cfg::range(2.0, 200.0));
+    v("gap_probability", gap_probability, cfg::range(0.0, 1.0));
+    v("gap_min", gap_min, cfg::range(0.0, 500.0));
+    v("gap_max", gap_max, cfg::range(0.0, 500.0));
+    v("pole_spacing", pole_spacing, cfg::range(0.0, 1000.0));
+    v("parked_car_spacing", parked_car_spacing, cfg::range(0.0, 1000.0));
+    v("parked_car_probability", parked_car_probability, cfg::range(0.0, 1.0));
+    v("origin", origin, cfg::ofSize(2));
+    v("margin", margin, cfg::range(10.0, 1000.0));
+  }
+  std::string validate() const;
+};
+
 struct WorldSpec : cfg::Section {
-  std::string kind = "tiles";          ///< tiles | mine | office
+  std::string kind = "tiles";          ///< tiles | mine | office | office-tunnel | street
   double cell_size = 0.3;              ///< [m] polygonization cell: triangle edges are about this long
   RoughnessSpec roughness;
   TilesSpec tiles;
   MineSpec mine;
   OfficeSpec office;
+  StreetSpec street;
   PropsSpec props;
 
   template <class V>
   void visit(V& v) {
-    v("kind", kind, cfg::oneOf({"tiles", "mine", "office"}));
+    v("kind", kind, cfg::oneOf({"tiles", "mine", "office", "office-tunnel", "street"}));
     v("cell_size", cell_size, cfg::range(0.05, 2.0));
     v("roughness", roughness);
     v("tiles", tiles);
     v("mine", mine);
     v("office", office);
+    v("street", street);
     v("props", props);
   }
   std::string validate() const;
