@@ -68,13 +68,15 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
   const double r = 0.5 * h.floor_footprint;
   const std::array<std::array<double, 2>, 5> offsets{{{0.0, 0.0}, {r, 0.0}, {-r, 0.0}, {0.0, r}, {0.0, -r}}};
   for (std::size_t i = 0; i < n; i += kFloorStride) {
+    // The query starts 0.5 m above the last floor height, rounded to 1 cm so that standing
+    // still gives bit-identical heights (World::floorHeight rounds with the start height).
+    const float hint = static_cast<float>(0.01 * std::round(100.0 * z_floor) + 0.5);
     double sum = 0.0;
     int cnt = 0;
     for (const auto& o : offsets) {
       float z = 0.0f;
       if (world != nullptr) {
-        z = world->floorHeight(static_cast<float>(ps[i].x + o[0]), static_cast<float>(ps[i].y + o[1]),
-                               static_cast<float>(z_floor + 0.5));
+        z = world->floorHeight(static_cast<float>(ps[i].x + o[0]), static_cast<float>(ps[i].y + o[1]), hint);
       }
       if (std::isfinite(z)) {
         sum += z;

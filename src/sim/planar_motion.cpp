@@ -92,7 +92,8 @@ PlanarMotion followRoute(const Route& route, const SpeedProfile& speeds, const R
           const double turn = std::abs(wrapAngle(path.headingAt(s_prog + d + 2.5) - path.headingAt(s_prog + d)));
           if (turn <= 0.3) continue;
           const double vc = std::max(robot.corner_speed, v_leg * (1.0 - (turn - 0.3)));
-          v_des = std::min(v_des, std::sqrt(vc * vc + 2.0 * a_brake * d));
+          // The follower starts turning a lookahead before the turn: be at corner speed there.
+          v_des = std::min(v_des, std::sqrt(vc * vc + 2.0 * a_brake * std::max(0.0, d - robot.lookahead)));
         }
       }
       const double c = std::cos(err);
@@ -105,8 +106,11 @@ PlanarMotion followRoute(const Route& route, const SpeedProfile& speeds, const R
       v_des = std::min(v_des, std::max(brake, 0.05));
       double w_des = std::clamp(robot.heading_gain * err, -robot.max_yaw_rate, robot.max_yaw_rate);
       if (robot.min_turn_radius > 0.0) {
-        const double w_lim = std::abs(st.v) / robot.min_turn_radius;
-        w_des = std::clamp(w_des, -w_lim, w_lim);
+        // A car steers along the pure-pursuit arc through the carrot (curvature
+        // 2 sin(err) / distance), no tighter than its turning radius.
+        const double kappa = 2.0 * std::sin(err) / std::max(d.norm(), 0.5);
+        const double w_lim = std::min(robot.max_yaw_rate, std::abs(st.v) / robot.min_turn_radius);
+        w_des = std::clamp(st.v * kappa, -w_lim, w_lim);
       }
       st.v = approach(st.v, v_des, robot.max_accel * dt);
       st.omega = approach(st.omega, w_des, robot.max_yaw_accel * dt);

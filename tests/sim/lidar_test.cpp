@@ -180,5 +180,86 @@ TEST(LidarModel, RejectsALidarInsideTheBodyBox) {
   EXPECT_NO_THROW(LidarModel(c, Pose::Identity(), 1, 0.0));
 }
 
+TEST(LidarModel, Os0PresetsSpan90DegreesUniformly) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  for (const auto& [model, rings] : {std::pair<const char*, std::size_t>{"os0-64", 64}, {"os0-128", 128}}) {
+    const LidarSpec sp = lidarSpec(model, 10.0);
+    ASSERT_EQ(sp.elevations.size(), rings) << model;
+    EXPECT_NEAR(sp.elevations.front(), -45.0 * kDeg, 1e-12);
+    EXPECT_NEAR(sp.elevations.back(), 45.0 * kDeg, 1e-12);
+    const double step = 90.0 * kDeg / (rings - 1.0);
+    for (std::size_t i = 1; i < rings; ++i) EXPECT_NEAR(sp.elevations[i] - sp.elevations[i - 1], step, 1e-12);
+    EXPECT_NEAR(sp.firing_period, 1.0 / 10240.0, 1e-15);
+    EXPECT_DOUBLE_EQ(sp.max_range, 50.0);
+  }
+  EXPECT_NEAR(lidarSpec("os0-64", 10.0, 512).firing_period, 1.0 / 5120.0, 1e-15);
+  // A sweep in the box room: 64 rings whose measured elevations span -45..+45 deg, 512 columns.
+  const auto world = World::fromMesh(test::boxRoom());
+  LidarModelConfig c;
+  c.model = "os0-64";
+  c.columns = 512;
+  c.noiseless = true;
+  c.mask_body = false;
+  const Pose T_B_L = makePose(Mat3::Identity(), Vec3(0.0, 0.0, 0.1));
+  LidarModel lidar(c, T_B_L, 3, 100.0);
+  const LidarScan s = lidar.nextSweep(*world, [](double) { return makePose(Mat3::Identity(), Vec3(-2.0, -3.0, 1.3)); });
+  std::set<int> rings;
+  double el_min = 1.0, el_max = -1.0;
+  std::set<float> times;
+  for (const auto& p : s.points) {
+    rings.insert(p.ring);
+    const double el = std::atan2(p.p_L.z(), std::hypot(p.p_L.x(), p.p_L.y()));
+    el_min = std::min(el_min, el);
+    el_max = std::max(el_max, el);
+    EXPECT_NEAR(el, lidar.spec().elevations[p.ring], 1e-4);
+    times.insert(p.dt);
+  }
+  EXPECT_EQ(rings.size(), 64u);
+  EXPECT_NEAR(el_min, -45.0 * kDeg, 1e-4);
+  EXPECT_NEAR(el_max, 45.0 * kDeg, 1e-4);
+  EXPECT_NEAR(static_cast<double>(times.size()), 512.0, 2.0);
+}
+
+TEST(LidarModel, Hdl64PresetHasTheHdl64eElevations) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const LidarSpec sp = lidarSpec("hdl64", 10.0);
+  ASSERT_EQ(sp.elevations.size(), 64u);
+  EXPECT_NEAR(sp.elevations.front(), -24.8 * kDeg, 1e-12);
+  EXPECT_NEAR(sp.elevations.back(), 2.0 * kDeg, 1e-12);
+  EXPECT_NEAR(sp.elevations[32] - sp.elevations[31], (8.83 - 8.0 - 1.0 / 3.0) * kDeg, 1e-9);  // the gap between the blocks
+  for (std::size_t i = 33; i < 64; ++i) EXPECT_NEAR(sp.elevations[i] - sp.elevations[i - 1], kDeg / 3.0, 1e-12);
+  for (std::size_t i = 1; i < 32; ++i) EXPECT_NEAR(sp.elevations[i] - sp.elevations[i - 1], (24.8 - 8.83) / 31.0 * kDeg, 1e-12);
+  EXPECT_NEAR(1.0 / (10.0 * sp.firing_period), 2083.3, 0.1);  // columns per revolution at 10 Hz
+  EXPECT_DOUBLE_EQ(sp.max_range, 120.0);
+  EXPECT_NEAR(lidarSpec("hdl64", 10.0, 1024).firing_period, 1.0 / 10240.0, 1e-15);
+}
+
+// Deskewed output: every point, placed with the pose at the scan stamp, lies on the mesh
+// (while spinning at 1.5 rad/s and driving 1 m/s); dt is 0 everywhere; the raw sweep of the
+// same seed holds the same returns at their firing poses.
+TEST(LidarModel, MotionCompensatedPointsLieOnTheMeshAtTheStampPose) {
+  const auto world = World::fromMesh(test::boxRoom());
+  LidarModelConfig c;
+  c.noiseless = true;
+  LidarModelConfig cc = c;
+  cc.motion_compensated = true;
+  LidarModel raw_lidar(c, kT_B_L, 4, 100.0), comp_lidar(cc, kT_B_L, 4, 100.0);
+  const LidarScan raw = raw_lidar.nextSweep(*world, fastMotion), comp = comp_lidar.nextSweep(*world, fastMotion);
+  ASSERT_EQ(raw.points.size(), comp.points.size());
+  ASSERT_GT(comp.points.size(), 20000u);
+  EXPECT_EQ(comp.time_source, PointTimeSource::kNone);
+  const Pose T_M_L0 = fastMotion(comp.stamp) * kT_B_L;
+  double max_d = 0.0, max_raw_at_stamp = 0.0;
+  for (std::size_t i = 0; i < comp.points.size(); i += 7) {
+    ASSERT_EQ(comp.points[i].dt, 0.0f);
+    max_d = std::max(max_d, meshDistance(world->mesh(), T_M_L0 * comp.points[i].p_L.cast<double>()));
+    const Vec3 raw_M = fastMotion(raw.stamp + raw.points[i].dt) * kT_B_L * raw.points[i].p_L.cast<double>();
+    EXPECT_LT((raw_M - T_M_L0 * comp.points[i].p_L.cast<double>()).norm(), 1e-4);
+    max_raw_at_stamp = std::max(max_raw_at_stamp, meshDistance(world->mesh(), T_M_L0 * raw.points[i].p_L.cast<double>()));
+  }
+  EXPECT_LT(max_d, 1e-3);
+  EXPECT_GT(max_raw_at_stamp, 0.5);  // without compensation the stamp pose does not fit
+}
+
 }  // namespace
 }  // namespace lion::sim

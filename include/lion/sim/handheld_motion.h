@@ -34,7 +34,7 @@ struct HandheldConfig : cfg::Section {
   double look_angle_min = 0.5;      ///< excursion amplitude range [rad]
   double look_angle_max = 1.1;      ///< [rad]
   double look_rate_min = 1.0;       ///< peak yaw rate range of an excursion [rad/s]
-  double look_rate_max = 1.75;      ///< [rad/s] (100 deg/s)
+  double look_rate_max = 1.6;       ///< [rad/s] (92 deg/s; sway and tremor add a few deg/s)
   double tilt_rate = 0.03;          ///< pitch swings per second (Poisson) [1/s]
   double tilt_angle_min = 0.26;     ///< pitch swing amplitude range [rad] (15 deg)
   double tilt_angle_max = 0.5;      ///< [rad] (29 deg)

@@ -29,8 +29,9 @@ struct RobotConfig : cfg::Section {
   double vibration_angle = 0.003;   ///< roll/pitch vibration amplitude at 1 m/s [rad]
   double vibration_min_hz = 3.0;    ///< vibration frequencies are drawn in [min, max] [Hz]
   double vibration_max_hz = 9.0;    ///< [Hz]
-  /// Distance ahead [m] over which the follower brakes for sharp turns so that it reaches them
-  /// at corner_speed (braking at 0.8 max_accel). 0: only the turn within 2.5 m ahead slows it.
+  /// Distance ahead [m] over which the follower brakes for sharp turns so that it is at
+  /// corner_speed a lookahead before them (braking at 0.8 max_accel). 0: only the turn within
+  /// 2.5 m ahead slows it.
   double corner_preview = 0.0;
   /// Smallest turning radius [m]: the yaw rate is limited to speed / min_turn_radius and the
   /// vehicle never stops to turn in place (a car). 0: skid-steer, turns in place when the
