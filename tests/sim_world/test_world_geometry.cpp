@@ -69,6 +69,45 @@ TEST(WorldGeometry, RockWallsAreRoughOfficeWallsArePlanar) {
   (void)rms;
 }
 
+// office-tunnel: the office part is smooth construction (planar walls, flat floor, office
+// materials), the tunnel beyond the portal rough rock; the two are one connected space.
+TEST(WorldGeometry, OfficeTunnelIsSmoothOfficeThenRoughTunnel) {
+  const WorldSpec spec = test::specFromYaml(
+      "kind: office-tunnel\noffice: {segments: [\"room 6\", \"plain 14\"], corridor_width: 2.0}\n"
+      "tiles: {rows: [\"S0 S0 D2\"], tile_size: 16, tunnel_width: 4, tunnel_height: 3.2}\n");
+  const auto w = World::build(spec, 4);
+  // Office corridor x = 6..20 (walls at y = +-1), the tunnel from x = 20 on (walls near +-2).
+  const auto office = wallPoints(*w, 8.0, 9.0, 0.0, {1.0, 1.3, 1.6});
+  ASSERT_GT(office.size(), 250u);
+  EXPECT_LT(planeDeviation(office).second, 1e-4) << "office walls must be planes";
+  const auto tunnel = wallPoints(*w, 28.0, 20.0, 0.0, {1.0, 1.3, 1.6});
+  ASSERT_GT(tunnel.size(), 250u);
+  const auto [rms, mx] = planeDeviation(tunnel);
+  EXPECT_GT(rms, 0.02) << "tunnel walls must be rough rock";
+  EXPECT_LT(mx, 0.6);
+  EXPECT_NEAR(w->floorHeight(10.0f, 0.0f, 0.5f), 0.0f, 1e-3f);  // flat office floor
+  // Materials: office wall and concrete ceiling in the office, rock in the tunnel.
+  auto material = [&](float x, const Eigen::Vector3f& dir) {
+    Ray r;
+    r.origin_W = Eigen::Vector3f(x, 0.0f, 1.3f);
+    r.dir_W = dir;
+    r.max_range = 20.0f;
+    return w->castRay(r).material;
+  };
+  EXPECT_EQ(material(12.0f, Eigen::Vector3f::UnitY()), Material::kWall);
+  EXPECT_EQ(material(12.0f, Eigen::Vector3f::UnitZ()), Material::kConcrete);
+  EXPECT_EQ(material(35.0f, Eigen::Vector3f::UnitY()), Material::kRock);
+  EXPECT_EQ(material(35.0f, Eigen::Vector3f::UnitZ()), Material::kRock);
+  // Connected through the portal: a robot fits all along the axis from the room to the tunnel's end.
+  for (float x = 1.0f; x < 60.0f; x += 0.5f) EXPECT_TRUE(w->isNavigable(x, 0.0f, 0.6f)) << "x = " << x;
+  // The office must end heading +x into a tile that opens west.
+  EXPECT_THROW(test::specFromYaml("kind: office-tunnel\noffice: {segments: [\"plain 10\", \"left\", \"plain 5\"]}\n"
+                                  "tiles: {rows: [\"S0 D2\"]}\n"),
+               ConfigError);
+  EXPECT_THROW(test::specFromYaml("kind: office-tunnel\noffice: {segments: [\"plain 10\"]}\ntiles: {rows: [\"D0 D2\"]}\n"),
+               ConfigError);
+}
+
 TEST(WorldGeometry, SameSeedSameMeshOtherSeedOtherMesh) {
   const WorldSpec spec = test::smallMineSpec();
   const auto a = World::build(spec, 42), b = World::build(spec, 42), c = World::build(spec, 43);

@@ -174,5 +174,13 @@ TEST(WorldRaycast, NoRayEscapesOffice) {
   expectClosed(test::smallOfficeSpec(), 23, {{8.0f, 0.0f, 1.3f}, {14.0f, 0.0f, 1.3f}, {15.0f, 1.0f, 1.3f}});
 }
 
+TEST(WorldRaycast, NoRayEscapesOfficeTunnel) {
+  // The portal between the office (ends at x = 16) and the tunnel, and the tunnel's joint.
+  const WorldSpec spec = test::specFromYaml(
+      "kind: office-tunnel\noffice: {segments: [\"room 6\", \"features 10\"]}\n"
+      "tiles: {rows: [\"S0 D2\"], tile_size: 12, tunnel_width: 4, tunnel_height: 3}\nprops: {timber_spacing: 4}\n");
+  expectClosed(spec, 24, {{15.5f, 0.0f, 1.3f}, {16.0f, 0.0f, 1.3f}, {16.5f, 0.0f, 2.0f}, {28.0f, 0.0f, 1.3f}});
+}
+
 }  // namespace
 }  // namespace lion::sim
