@@ -18,7 +18,8 @@ const std::string kDir = std::string(LION_SOURCE_DIR) + "/config/scenarios";
 
 TEST(Scenario, ShippedScenariosLoad) {
   const std::vector<std::string> names{"arch-coal-mine", "jpl-corridor", "office-slip", "tunnel-a1", "tunnel-a2",
-                                       "tunnel-b1",      "tunnel-b2",    "calibration"};
+                                       "tunnel-b1",      "tunnel-b2",    "calibration", "handheld",  "handheld-2hz",
+                                       "road",           "road-compensated"};
   for (const auto& n : names) {
     const std::string path = findScenario(n, {kDir});
     const Scenario s = loadScenarioFile(path);
@@ -62,7 +63,7 @@ TEST(Scenario, ArchCoalMineShaftIsDegenerateIntersectionIsNot) {
 TEST(Scenario, UnknownKeysAndBadValuesAreErrors) {
   EXPECT_THROW(loadScenarioString("name: x\nroute:\n  waypoint: [0, 0, 1, 1]\n"), ConfigError);
   EXPECT_THROW(loadScenarioString("name: x\nroute:\n  waypoints: [0, 0, 1]\n"), ConfigError);
-  EXPECT_THROW(loadScenarioString("name: x\nlidar:\n  model: hdl64\n"), ConfigError);
+  EXPECT_THROW(loadScenarioString("name: x\nlidar:\n  model: hdl32\n"), ConfigError);
   EXPECT_THROW(loadScenarioString("name: x\nroute:\n  waypoints: [0, 0, 1, 1]\n  start_still: 1\n"), ConfigError);
   EXPECT_NO_THROW(loadScenarioString("name: x\nroute:\n  waypoints: [0, 0, 1, 1]\n"));
 }
