@@ -42,7 +42,7 @@ RunWriter::RunWriter(const std::string& dir, PipelineMethod method) : dir_(dir),
   states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used,standstill");
   health_ = open("health.csv",
                  "t,state,imu_rate,lidar_rate,wheel_rate,imu_max_gap,lidar_max_gap,imu_dropped,lidar_dropped,"
-                 "scans,scans_without_lidar,kappa,frontend_ms,backend_ms,reason");
+                 "scans,scans_without_lidar,kappa,frontend_ms,backend_ms,gicp_first_try,gicp_recovered,gicp_failed,reason");
 }
 
 std::ofstream RunWriter::open(const std::string& name, const std::string& header) {
@@ -85,10 +85,10 @@ void RunWriter::observability(const ObservabilityOutput& o) {
 
 void RunWriter::health(const HealthOutput& h) {
   char buf[512];
-  std::snprintf(buf, sizeof(buf), "%.9f,%s,%.3f,%.3f,%.3f,%.4f,%.4f,%zu,%zu,%zu,%zu,%.4g,%.3f,%.3f,", h.t,
+  std::snprintf(buf, sizeof(buf), "%.9f,%s,%.3f,%.3f,%.3f,%.4f,%.4f,%zu,%zu,%zu,%zu,%.4g,%.3f,%.3f,%zu,%zu,%zu,", h.t,
                 toString(h.state), h.imu_rate, h.lidar_rate, h.wheel_rate, h.imu_max_gap, h.lidar_max_gap,
                 h.imu_dropped, h.lidar_dropped, h.scans_processed, h.scans_without_lidar_factor, h.kappa, h.gicp_ms,
-                h.smoother_ms);
+                h.smoother_ms, h.gicp_first_try, h.gicp_recovered, h.gicp_failed);
   health_ << buf << csvField(h.reason) << '\n';
 }
 

@@ -215,6 +215,8 @@ void LionNode::publishHealth() {
   addValue(est, "lidar_dropped", h.lidar_dropped);
   addValue(est, "scans_processed", h.scans_processed);
   addValue(est, "scans_without_lidar_factor", h.scans_without_lidar_factor);
+  addValue(est, "gicp_recovered", h.gicp_recovered);
+  addValue(est, "gicp_failed", h.gicp_failed);
   addValue(est, "gicp_ms", h.gicp_ms);
   addValue(est, "smoother_ms", h.smoother_ms);
   addValue(est, "error_events", error_events_);

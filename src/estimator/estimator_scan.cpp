@@ -325,6 +325,9 @@ void Estimator::Impl::countRegistration(RegistrationOutcome o) {
     case RegistrationOutcome::kRecovered: ++summary.gicp_recovered; break;
     case RegistrationOutcome::kFailed: ++summary.gicp_failed; break;
   }
+  health.gicp_first_try = summary.gicp_first_try;
+  health.gicp_recovered = summary.gicp_recovered;
+  health.gicp_failed = summary.gicp_failed;
 }
 
 void Estimator::Impl::updateMap(const ScanFrame& f) {

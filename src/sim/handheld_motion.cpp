@@ -170,24 +170,8 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
   }
   spdlog::info("handheld motion: {} look-around excursions, {} pitch swings over {:.1f} s", looks.size(), tilts.size(), t_end);
 
-  // 5. Odometry frame W at the start pose (position and yaw; gravity stays along -z), as
-  //    the terrain follower does.
-  const Vec6 c0 = control.front();
-  gt.T_M_W = makePose(SplineTrajectory::eulerToRotation(c0[3], 0.0, 0.0), c0.head<3>());
-  const double cy0 = std::cos(c0[3]), sy0 = std::sin(c0[3]);
-  for (Vec6& c : control) {
-    const double dx = c[0] - c0[0], dy = c[1] - c0[1];
-    c[0] = cy0 * dx + sy0 * dy;
-    c[1] = -sy0 * dx + cy0 * dy;
-    c[2] -= c0[2];
-    c[3] -= c0[3];
-  }
-  gt.spline = SplineTrajectory(t_start, motion.dt, std::move(control));
-  gt.start_time = t_start;
-  gt.end_time = gt.spline.endTime();
-  gt.path_length = motion.driven_length;
-  for (std::size_t i = 0; i < n; i += 50) gt.path_xy_M.emplace_back(ps[i].x, ps[i].y);
-  gt.path_xy_M.emplace_back(ps.back().x, ps.back().y);
+  // 5. Odometry frame W at the start pose, the spline (as the terrain follower does).
+  finishGroundTruth(std::move(control), motion, t_start, gt);
   return gt;
 }
 

@@ -13,16 +13,6 @@ constexpr double kHalfPi = 1.5707963267948966;
 constexpr double kCurbHeight = 0.15;     // [m] sidewalk slab above the street
 constexpr double kCeiling = 250.0;       // [m] enclosure ceiling (beyond every lidar's range)
 
-// Quad a-b-c-d (cyclic) as two triangles wound towards `inward` (the free space).
-void addQuad(TriangleMesh& m, Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d,
-             const Eigen::Vector3f& inward, Material mat) {
-  if ((b - a).cross(c - a).dot(inward) < 0.0f) std::swap(b, d);
-  const int i = static_cast<int>(m.vertices.size());
-  m.vertices.insert(m.vertices.end(), {a, b, c, d});
-  m.triangles.emplace_back(i, i + 1, i + 2);
-  m.triangles.emplace_back(i, i + 2, i + 3);
-  m.materials.insert(m.materials.end(), {mat, mat});
-}
 
 Material facadeMaterial(Rng& rng) {
   const double u = rng.uniform();

@@ -129,7 +129,12 @@ GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* wor
     control[i] << p.x(), p.y(), p.z(), ps[i].yaw, pitch, roll;
   }
 
-  // 3. Odometry frame W at the start pose (position and yaw; gravity stays along -z).
+  // 3. Odometry frame W at the start pose, the spline.
+  finishGroundTruth(std::move(control), motion, t_start, gt);
+  return gt;
+}
+
+void finishGroundTruth(std::vector<Vec6> control, const PlanarMotion& motion, double t_start, GroundTruthTrajectory& gt) {
   const Vec6 c0 = control.front();
   gt.T_M_W = makePose(SplineTrajectory::eulerToRotation(c0[3], 0.0, 0.0), c0.head<3>());
   const double cy = std::cos(c0[3]), sy = std::sin(c0[3]);
@@ -144,9 +149,9 @@ GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* wor
   gt.start_time = t_start;
   gt.end_time = gt.spline.endTime();
   gt.path_length = motion.driven_length;
-  for (std::size_t i = 0; i < n; i += 50) gt.path_xy_M.emplace_back(ps[i].x, ps[i].y);
+  const auto& ps = motion.samples;
+  for (std::size_t i = 0; i < ps.size(); i += 50) gt.path_xy_M.emplace_back(ps[i].x, ps[i].y);
   gt.path_xy_M.emplace_back(ps.back().x, ps.back().y);
-  return gt;
 }
 
 }  // namespace lion::sim

@@ -14,6 +14,16 @@
 
 
 namespace lion::sim {
+
+void addQuad(TriangleMesh& m, Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d,
+             const Eigen::Vector3f& inward, Material mat) {
+  if ((b - a).cross(c - a).dot(inward) < 0.0f) std::swap(b, d);
+  const int i = static_cast<int>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), {a, b, c, d});
+  m.triangles.emplace_back(i, i + 1, i + 2);
+  m.triangles.emplace_back(i, i + 2, i + 3);
+  m.materials.insert(m.materials.end(), {mat, mat});
+}
 namespace {
 
 void embreeError(void*, RTCError code, const char* str) { spdlog::error("embree error {}: {}", static_cast<int>(code), str ? str : ""); }

@@ -173,3 +173,59 @@ TEST_F(RunMethodsCli, MapNeedsAMethodWithKeyframes) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The end of lion eval's "final position error" line [m] (NaN when absent).
+double finalError(const std::string& eval_out) {
+  const auto p = eval_out.find("final position error");
+  if (p == std::string::npos) return std::nan("");
+  std::istringstream in(eval_out.substr(p + std::string("final position error").size()));
+  double v = std::nan("");
+  in >> v;
+  return v;
+}
+
+TEST(CompensatedCloudsCli, UsedAsTheyAreByDefault) {
+  // Clouds that the recording already motion-compensated (KITTI-style: no time field):
+  // `lion info` says they are used as they are and names the key; the default run beats
+  // one that derives times from the azimuth and deskews them a second time.
+  const fs::path dir = fs::path(LION_BINARY_DIR) / "test-cli-compensated";
+  fs::remove_all(dir);
+  const Result sim = run(lion() + " simulate --scenario road-compensated --duration 50 --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const std::string bag = (dir / "sim/road-compensated.bag").string();
+  const Result info = run(lion() + " info " + bag);
+  ASSERT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("no per-point time: the cloud is used as it is"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("lidar.derive_time_from_azimuth: true"), std::string::npos) << info.out;
+  // Only the extrinsic set, as a user would (the simulator's calibration.yaml names it).
+  const auto cal = lines(dir / "sim/calibration.yaml");
+  std::string tbl;
+  for (std::size_t i = 0; i + 2 < cal.size(); ++i) {
+    if (cal[i].find("T_B_L:") != std::string::npos && cal[i].find("  T_B_L") == 0) {
+      tbl = "extrinsics:\n" + cal[i].substr(0, cal[i].find('#')) + "\n" + cal[i + 1].substr(0, cal[i + 1].find('#')) +
+            "\n" + cal[i + 2].substr(0, cal[i + 2].find('#')) + "\n";
+      break;
+    }
+  }
+  ASSERT_FALSE(tbl.empty());
+  std::ofstream(dir / "default.yaml") << tbl;
+  std::ofstream(dir / "derive.yaml") << tbl << "lidar:\n  derive_time_from_azimuth: true\n";
+  double err[2];
+  int k = 0;
+  for (const char* c : {"default", "derive"}) {
+    const Result r = run(lion() + " run " + bag + " --config " + (dir / (std::string(c) + ".yaml")).string() +
+                         " --out " + (dir / c).string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    const Result e = run(lion() + " eval --gt " + (dir / "sim/groundtruth.tum").string() + " --est " +
+                         (dir / c / "odometry.tum").string());
+    err[k++] = finalError(e.out);
+  }
+  std::printf("50 s of compensated road clouds (0.7 km), LION: final error %.3f m as they are, %.3f m deskewed again\n",
+              err[0], err[1]);
+  EXPECT_LT(err[0], 1.0);
+  EXPECT_LT(err[0], 0.5 * err[1]);
+}
+
+}  // namespace

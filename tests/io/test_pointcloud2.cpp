@@ -9,6 +9,8 @@
 #include <map>
 
 #include "io_test_util.h"
+#include "lion/config/lion_config.h"
+#include "lion/io/bag_reader.h"
 #include "lion/io/pointcloud2.h"
 
 namespace lion {
@@ -205,7 +207,11 @@ TEST(PointCloud2, NoTimeFieldNoneOrAzimuth) {
   }
   const RawPointCloud c = build(f, 12, pts);
   PointCloudDecodeOptions opt;
-  opt.derive_time_from_azimuth = false;
+  // The default (a cloud without times is taken as already motion-compensated), and the
+  // config's default reaches the decoder.
+  EXPECT_FALSE(opt.derive_time_from_azimuth);
+  EXPECT_FALSE(LionConfig{}.lidar.derive_time_from_azimuth);
+  EXPECT_FALSE(bagReaderOptionsFromConfig(LionConfig{}).cloud.derive_time_from_azimuth);
   PointCloudLayout layout = detectLayout(c, opt);
   EXPECT_EQ(layout.time_source, PointTimeSource::kNone);
   EXPECT_EQ(layout.time_field, "");

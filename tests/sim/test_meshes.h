@@ -7,16 +7,6 @@
 
 namespace lion::sim::test {
 
-inline void addQuad(TriangleMesh& m, Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d,
-                    const Eigen::Vector3f& inward, Material mat) {
-  if ((b - a).cross(c - a).dot(inward) < 0.0f) std::swap(b, d);
-  const int i = static_cast<int>(m.vertices.size());
-  m.vertices.insert(m.vertices.end(), {a, b, c, d});
-  m.triangles.emplace_back(i, i + 1, i + 2);
-  m.triangles.emplace_back(i, i + 2, i + 3);
-  m.materials.insert(m.materials.end(), {mat, mat});
-}
-
 /// Axis-aligned box seen from inside (a room), or from outside (a pillar) when inside=false.
 inline void addBox(TriangleMesh& m, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, bool inside, Material mat) {
   const float s = inside ? 1.0f : -1.0f;

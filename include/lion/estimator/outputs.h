@@ -114,6 +114,9 @@ struct HealthOutput {
   std::size_t lidar_dropped = 0;
   std::size_t scans_processed = 0;
   std::size_t scans_without_lidar_factor = 0;
+  /// Registrations so far (RobustRegistration): accepted at the first try, after a retry,
+  /// rejected after the retries.
+  std::size_t gicp_first_try = 0, gicp_recovered = 0, gicp_failed = 0;
   double kappa = 0.0;
   double gicp_ms = 0.0;                 ///< front-end time for this scan [ms]
   double smoother_ms = 0.0;             ///< back-end time for this scan [ms]

@@ -32,6 +32,12 @@ struct GroundTruthTrajectory {
 };
 
 /// `world` may be null: a flat floor at z = 0.
+/// The last step of both motion followers: the control poses (x, y, z, yaw, pitch, roll in
+/// M, every motion.dt from t_start) expressed in the odometry frame W at the first one
+/// (position and yaw; gravity stays along -z), the spline through them, its times, the
+/// driven length and the path every 50 samples for pictures.
+void finishGroundTruth(std::vector<Vec6> control, const PlanarMotion& motion, double t_start, GroundTruthTrajectory& gt);
+
 GroundTruthTrajectory followTerrain(const PlanarMotion& motion, const World* world, const RobotConfig& robot,
                                     double t_start, Rng& rng);
 

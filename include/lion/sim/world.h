@@ -35,6 +35,11 @@ struct TriangleMesh {
   std::vector<Material> materials;                    ///< one per triangle
 };
 
+/// Appends the quad a-b-c-d (cyclic) as two triangles wound towards `inward` (the free
+/// space, World::fromMesh's convention), both of material `mat`.
+void addQuad(TriangleMesh& m, Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d,
+             const Eigen::Vector3f& inward, Material mat);
+
 class World {
  public:
   /// Builds the mesh from a spec (deterministic for a given seed) and commits the Embree scene.
