@@ -64,6 +64,12 @@ void Estimator::addImu(const ImuSample& s) {
   Impl& d = *impl_;
   if (d.imu_guard.check(s.t, isFinite(s)) != InputVerdict::kAccept) return;
   if (d.summary.imu_samples == 0 && d.summary.scans == 0) d.summary.data_start = s.t;
+  if (d.summary.no_imu) {
+    // The IMU starts late: LION starts now (the scans before it were dropped and counted).
+    spdlog::warn("IMU data from t={:.3f} on, after {} lidar scans without: LION starts", s.t,
+                 d.summary.scans_dropped_no_imu);
+    d.summary.no_imu = false;
+  }
   d.summary.data_end = std::max(d.summary.data_end, s.t);
   if (ImuSaturationRule::fromConfig(d.config.imu).saturated(s)) {
     d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuSaturated);

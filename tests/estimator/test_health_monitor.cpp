@@ -146,6 +146,28 @@ TEST(EstimatorHealth, LionWithoutImuStopsWithAnError) {
   EXPECT_EQ(judgeRun(s, config.health).level, HealthState::kError);
 }
 
+TEST(EstimatorHealth, LateImuStartsLion) {
+  // 8 s of lidar before the IMU starts: the early scans are dropped, LION then runs.
+  LionConfig config;
+  Estimator est(config, EstimatorMethod::kLion, {});
+  const LidarScan scan = roomScan(0.0);
+  for (int k = 0; k < 200; ++k) {
+    const double t = 100.0 + 0.1 * k;
+    if (t >= 108.0) {
+      for (int i = 0; i < 20; ++i) est.addImu(staticImu(t - 0.1 + 0.005 * (i + 1)));
+    }
+    LidarScan s = scan;
+    s.stamp = t;
+    est.addLidar(s);
+  }
+  est.finish();
+  const EstimatorSummary s = est.summary();
+  EXPECT_FALSE(s.no_imu);
+  EXPECT_TRUE(s.initialized);
+  EXPECT_GT(s.scans_dropped_no_imu, 50u);
+  EXPECT_GT(s.keyframes, 80u);
+}
+
 TEST(EstimatorHealth, SteadyTurnAtStartIsReported) {
   // 0.03 rad/s of yaw with no noise: a small rate spread, like a bias, but above
   // init.max_gyro_bias: the health and the verdict warn (a 0.01 rad/s bias does not).

@@ -38,7 +38,7 @@ struct EstimatorSummary {
   std::size_t lidar_gaps = 0;        ///< lidar intervals the stream's learned period calls gaps
   double lidar_period = 0.0;         ///< the lidar period learned from the stream [s]
   std::size_t scans_dropped_no_imu = 0;  ///< scans dropped: no IMU data reaches them
-  bool no_imu = false;               ///< LION got lidar scans but never an IMU sample
+  bool no_imu = false;               ///< LION got 50 lidar scans and, since, no IMU sample (cleared by a late IMU)
   double data_start = 0.0, data_end = 0.0;  ///< first and last input stamp [s]
   /// GICP outcomes (both front-ends): accepted at the first try, accepted after a retry,
   /// rejected after the retries (GicpRetry, lion/estimator/lidar_acceptance.h).
