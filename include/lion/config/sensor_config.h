@@ -59,7 +59,9 @@ struct LidarConfig : cfg::Section {
     v("topic", topic, cfg::any(), "ROS topic of the sensor_msgs/PointCloud2 messages");
     v("min_range", min_range, cfg::nonNegative(), "points closer than this are dropped [m]");
     v("max_range", max_range, cfg::positive(), "points farther than this are dropped [m]");
-    v("rate", rate, cfg::range(0.1, 1000.0), "nominal sweep rate [Hz]");
+    v("rate", rate, cfg::range(0.1, 1000.0),
+      "nominal sweep rate: the sweep of azimuth-derived times, the reach of long-baseline links (lidar gaps are "
+      "judged from the period learned from the stream) [Hz]");
     v("time_field", time_field, cfg::any(),
       "per-point time field: auto picks one from the known fields (and logs it), none ignores them");
     v("derive_time_from_azimuth", derive_time_from_azimuth, cfg::any(),
