@@ -104,7 +104,7 @@ TEST(Config, DumpRoundTrips) {
   // Enums by name, descriptions with their units as comments.
   EXPECT_NE(dump.find("metric: schur"), std::string::npos) << dump;
   EXPECT_NE(dump.find("robust_kernel: huber"), std::string::npos);
-  EXPECT_NE(dump.find("rate: 10  # nominal sweep rate [Hz]"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("rate: 10  # nominal sweep rate: the sweep of azimuth-derived times"), std::string::npos) << dump;
 }
 
 TEST(Config, EnumsAreReadByName) {

@@ -28,7 +28,7 @@ TEST(ConfigDocs, ListsEverySectionKeyAndUnit) {
     EXPECT_NE(md.find(s), std::string::npos) << s;
   }
   // key, type, default, allowed, unit, description
-  EXPECT_NE(md.find("| `lidar.rate` | float | `10` | [0.1, 1000] | Hz | nominal sweep rate |"), std::string::npos);
+  EXPECT_NE(md.find("| `lidar.rate` | float | `10` | [0.1, 1000] | Hz | nominal sweep rate: the sweep of azimuth-derived times"), std::string::npos);
   EXPECT_NE(md.find("| `gicp.robust_kernel` | enum | `huber` | `none`, `huber`, `cauchy` |"), std::string::npos);
   EXPECT_NE(md.find("| `extrinsics.T_B_L.translation` | list of 3 floats | `[0, 0, 0]` |"), std::string::npos);
   EXPECT_NE(md.find("| `odometry.wheel_factor` | `wheel_factor.enabled` |"), std::string::npos);
