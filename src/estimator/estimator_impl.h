@@ -153,6 +153,8 @@ struct Estimator::Impl {
   /// The keyframe's motion and dead-reckoning checks (HealthMonitor): the health event
   /// they raise, if any (kDeadReckoning, kImplausibleMotion), with its detail.
   bool checkRunHealth(double t, bool lidar_used, const Vec3& v_W);
+  /// Health ERROR kDeadReckoning at t, with the limit it crossed.
+  void reportDeadReckoning(double t);
   /// Counts a registration's outcome into the summary.
   void countRegistration(RegistrationOutcome o);
   // estimator_scan_to_scan.cpp

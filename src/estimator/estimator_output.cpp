@@ -1,8 +1,6 @@
 // IMU-rate output: propagated causally from the latest smoothed keyframe state
 // (imu/imu_propagator.h), restarted at every keyframe and replayed over the IMU samples
 // that arrived after the keyframe time.
-#include <spdlog/spdlog.h>
-
 #include "estimator_impl.h"
 
 namespace lion {
@@ -35,9 +33,7 @@ void Estimator::Impl::emitImuOutput(const ImuSample& s) {
   if (monitor.deadReckoning(s.t) && health.event != HealthEvent::kDeadReckoning) {
     // No keyframe with a lidar factor for a while (lidar lost, or none at all): the output
     // is IMU dead reckoning.
-    updateHealth(s.t, HealthState::kError, HealthEvent::kDeadReckoning,
-                 fmt::format("no lidar factor for more than {:.1f} s (health.max_dead_reckoning)",
-                             config.health.max_dead_reckoning));
+    reportDeadReckoning(s.t);
   }
   OdometryOutput o = propagator.output();
   o.t = s.t;

@@ -307,9 +307,7 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
 bool Estimator::Impl::checkRunHealth(double t, bool lidar_used, const Vec3& v_W) {
   const std::string implausible = monitor.keyframe(t, lidar_used, v_W);
   if (!lidar_used && monitor.deadReckoning(t)) {
-    updateHealth(t, HealthState::kError, HealthEvent::kDeadReckoning,
-                 fmt::format("no lidar factor for more than {:.1f} s (health.max_dead_reckoning)",
-                             config.health.max_dead_reckoning));
+    reportDeadReckoning(t);
     return true;
   }
   if (!implausible.empty()) {
@@ -317,6 +315,12 @@ bool Estimator::Impl::checkRunHealth(double t, bool lidar_used, const Vec3& v_W)
     return true;
   }
   return false;
+}
+
+void Estimator::Impl::reportDeadReckoning(double t) {
+  updateHealth(t, HealthState::kError, HealthEvent::kDeadReckoning,
+               fmt::format("no lidar factor for more than {:.1f} s (health.max_dead_reckoning)",
+                           config.health.max_dead_reckoning));
 }
 
 void Estimator::Impl::countRegistration(RegistrationOutcome o) {

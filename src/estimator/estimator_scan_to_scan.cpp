@@ -22,7 +22,6 @@ void Estimator::Impl::processScanToScan(const LidarScan& scan, double t_end) {
   health.smoother_ms = 0.0;
 
   if (step.matched) countRegistration(step.outcome);
-  if (step.first && !monitor.started()) monitor.start(t_end);
 
   OdometryOutput out = step.odometry;
   const bool ok = step.used || step.first;

@@ -69,13 +69,10 @@ InputVerdict StreamGuard::check(double t, bool payload_valid) {
   if (counter) {
     ++*counter;
     if (drop_log_.allow(t)) {
-      if (stats_.accepted > 0) {
-        spdlog::warn("{} input at t={:.6f} dropped: {} (last accepted {:.6f}; {} so far){}", stats_.name, t,
-                     toString(v), stats_.last_t, *counter, drop_log_.suppressedNote());
-      } else {
-        spdlog::warn("{} input at t={:.6f} dropped: {} (none accepted yet; {} so far){}", stats_.name, t, toString(v),
-                     *counter, drop_log_.suppressedNote());
-      }
+      const std::string last =
+          stats_.accepted > 0 ? fmt::format("last accepted {:.6f}", stats_.last_t) : std::string("none accepted yet");
+      spdlog::warn("{} input at t={:.6f} dropped: {} ({}; {} so far){}", stats_.name, t, toString(v), last, *counter,
+                   drop_log_.suppressedNote());
     }
     return v;
   }

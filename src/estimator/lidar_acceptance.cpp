@@ -15,12 +15,16 @@ LidarAcceptance::LidarAcceptance(const LidarAcceptanceConfig& o, const Degenerac
       degeneracy_ratio_(d.ratio),
       degenerate_weight_(d.weight) {}
 
+bool LidarAcceptance::enoughInliers(const GicpResult& r, std::size_t source_size) const {
+  const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, source_size));
+  return static_cast<int>(r.num_inliers) >= min_inliers_ && ratio >= min_inlier_ratio_;
+}
+
 LidarCheck LidarAcceptance::check(const GicpResult& r, const Pose& guess, std::size_t source_size) const {
   LidarCheck c;
   c.inliers = r.num_inliers;
   const Vec6 dev = boxMinus(guess, r.T_target_source);
-  const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, source_size));
-  if (static_cast<int>(r.num_inliers) < min_inliers_ || ratio < min_inlier_ratio_) {
+  if (!enoughInliers(r, source_size)) {
     c.rejection = LidarRejection::kTooFewInliers;
     return c;
   }

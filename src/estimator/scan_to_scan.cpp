@@ -1,7 +1,5 @@
 #include "scan_to_scan.h"
 
-#include <algorithm>
-
 #include "lion/imu/imu_noise_config.h"
 #include "lion/lidar/imu_guess.h"
 #include "lion/lidar/observability.h"
@@ -11,8 +9,7 @@ namespace lion {
 ScanToScanOdometry::ScanToScanOdometry(const LionConfig& c)
     : preprocess_(c.preprocess),
       range_{c.lidar.min_range, c.lidar.max_range},
-      min_inliers_(c.lidar_acceptance.min_inliers),
-      min_inlier_ratio_(c.lidar_acceptance.min_inlier_ratio),
+      acceptance_(c.lidar_acceptance, c.degeneracy),
       observability_(c.observability),
       imu_noise_(imuNoiseFromConfig(c.imu)),
       g_W_(0.0, 0.0, -c.imu.gravity),
@@ -90,8 +87,7 @@ RegistrationOutcome ScanToScanOdometry::extendChain(const PreprocessedCloud& clo
   const auto check = [&](const GicpResult& r) {
     LidarCheck c;
     c.inliers = r.num_inliers;
-    const double ratio = static_cast<double>(r.num_inliers) / static_cast<double>(std::max<std::size_t>(1, cloud.size()));
-    if (static_cast<int>(r.num_inliers) < min_inliers_ || ratio < min_inlier_ratio_) {
+    if (!acceptance_.enoughInliers(r, cloud.size())) {
       c.rejection = LidarRejection::kTooFewInliers;
     } else if (!r.T_target_source.matrix().allFinite()) {
       c.rejection = LidarRejection::kHessianNotFinite;

@@ -5,6 +5,7 @@
 // IMU the guess is the previous relative motion at constant velocity.
 #include "imu_prediction.h"
 #include "lion/config/lion_config.h"
+#include "lion/estimator/lidar_acceptance.h"
 #include "lion/estimator/outputs.h"
 #include "lion/estimator/robust_registration.h"
 #include "lion/lidar/gicp.h"
@@ -49,8 +50,7 @@ class ScanToScanOdometry {
 
   PreprocessConfig preprocess_;
   RangeLimits range_;
-  int min_inliers_;
-  double min_inlier_ratio_;
+  LidarAcceptance acceptance_;             ///< only its inlier check (enoughInliers)
   ObservabilityConfig observability_;
   ImuNoise imu_noise_;
   Vec3 g_W_;

@@ -90,16 +90,11 @@ ImuSample staticImu(double t, const Vec3& omega = Vec3::Zero()) {
   return s;
 }
 
-LidarScan roomScan(double stamp) {
-  LidarScan scan;
-  scan.stamp = stamp;
-  scan.time_source = PointTimeSource::kNone;
-  for (const Vec3& p : test::samplePoints(test::structuredRoom(), 6000, 5)) {
-    LidarPoint lp;
-    lp.p_L = p.cast<float>();
-    scan.points.push_back(lp);
-  }
-  return scan;
+/// Callbacks that keep every health report.
+EstimatorCallbacks recordHealth(std::vector<HealthOutput>& health) {
+  EstimatorCallbacks cb;
+  cb.on_health = [&health](const HealthOutput& h) { health.push_back(h); };
+  return cb;
 }
 
 TEST(EstimatorHealth, ImuOnlyStreamIsDeadReckoningError) {
@@ -107,9 +102,7 @@ TEST(EstimatorHealth, ImuOnlyStreamIsDeadReckoningError) {
   // health and the verdict say so (not "OK").
   LionConfig config;
   std::vector<HealthOutput> health;
-  EstimatorCallbacks cb;
-  cb.on_health = [&](const HealthOutput& h) { health.push_back(h); };
-  Estimator est(config, EstimatorMethod::kLion, cb);
+  Estimator est(config, EstimatorMethod::kLion, recordHealth(health));
   for (int i = 0; i <= 200 * 20; ++i) est.addImu(staticImu(100.0 + i / 200.0));
   est.finish();
   const EstimatorSummary s = est.summary();
@@ -125,10 +118,8 @@ TEST(EstimatorHealth, ImuOnlyStreamIsDeadReckoningError) {
 TEST(EstimatorHealth, LionWithoutImuStopsWithAnError) {
   LionConfig config;
   std::vector<HealthOutput> health;
-  EstimatorCallbacks cb;
-  cb.on_health = [&](const HealthOutput& h) { health.push_back(h); };
-  Estimator est(config, EstimatorMethod::kLion, cb);
-  const LidarScan scan = roomScan(0.0);
+  Estimator est(config, EstimatorMethod::kLion, recordHealth(health));
+  const LidarScan scan = test::roomScan(Pose::Identity(), 0.0, 6000, 5);
   for (int k = 0; k < 120; ++k) {
     LidarScan s = scan;
     s.stamp = 100.0 + 0.1 * k;
@@ -150,7 +141,7 @@ TEST(EstimatorHealth, LateImuStartsLion) {
   // 8 s of lidar before the IMU starts: the early scans are dropped, LION then runs.
   LionConfig config;
   Estimator est(config, EstimatorMethod::kLion, {});
-  const LidarScan scan = roomScan(0.0);
+  const LidarScan scan = test::roomScan(Pose::Identity(), 0.0, 6000, 5);
   for (int k = 0; k < 200; ++k) {
     const double t = 100.0 + 0.1 * k;
     if (t >= 108.0) {
@@ -173,9 +164,7 @@ TEST(EstimatorHealth, SteadyTurnAtStartIsReported) {
   // init.max_gyro_bias: the health and the verdict warn (a 0.01 rad/s bias does not).
   LionConfig config;
   std::vector<HealthOutput> health;
-  EstimatorCallbacks cb;
-  cb.on_health = [&](const HealthOutput& h) { health.push_back(h); };
-  Estimator est(config, EstimatorMethod::kLion, cb);
+  Estimator est(config, EstimatorMethod::kLion, recordHealth(health));
   for (int i = 0; i <= 400; ++i) est.addImu(staticImu(100.0 + i / 200.0, Vec3(0.0, 0.0, 0.03)));
   est.finish();
   EXPECT_TRUE(est.summary().initialized);

@@ -12,18 +12,6 @@
 namespace lion {
 namespace {
 
-LidarScan scanFrom(const Pose& T_W_L, double stamp, std::size_t n, unsigned seed) {
-  LidarScan scan;
-  scan.stamp = stamp;
-  scan.time_source = PointTimeSource::kNone;
-  for (const Vec3& p : test::transformPoints(T_W_L.inverse(), test::samplePoints(test::structuredRoom(), n, seed))) {
-    LidarPoint lp;
-    lp.p_L = p.cast<float>();
-    scan.points.push_back(lp);
-  }
-  return scan;
-}
-
 TEST(ScanToScan, FollowsAConstantVelocityLidarWithoutImu) {
   LionConfig config;
   config.extrinsics.T_B_L = PoseConfig::fromPose(Pose::Identity());
@@ -37,7 +25,7 @@ TEST(ScanToScan, FollowsAConstantVelocityLidarWithoutImu) {
   const int n = 30, bad = 20;         // scan `bad` has too few points for GICP
   for (int k = 0; k < n; ++k) {
     const Pose T_W_L = makePose(Mat3::Identity(), Vec3(v * k / rate, 0.0, 0.0));
-    est.addLidar(scanFrom(T_W_L, 100.0 + k / rate, k == bad ? 20 : 8000, 10 + k));
+    est.addLidar(test::roomScan(T_W_L, 100.0 + k / rate, k == bad ? 20 : 8000, 10 + k));
   }
   est.finish();
   ASSERT_EQ(keyframes.size(), static_cast<std::size_t>(n));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lion/core/se3.h"
+#include "lion/core/types.h"
 
 namespace lion::test {
 
@@ -67,6 +68,20 @@ inline std::vector<Vec3> transformPoints(const Pose& T, const std::vector<Vec3>&
   out.reserve(pts.size());
   for (const auto& p : pts) out.push_back(T * p);
   return out;
+}
+
+/// A lidar scan of n points of the structured room seen from T_W_L, stamped `stamp`, without
+/// per-point times.
+inline LidarScan roomScan(const Pose& T_W_L, double stamp, std::size_t n, unsigned seed) {
+  LidarScan scan;
+  scan.stamp = stamp;
+  scan.time_source = PointTimeSource::kNone;
+  for (const Vec3& p : transformPoints(T_W_L.inverse(), samplePoints(structuredRoom(), n, seed))) {
+    LidarPoint lp;
+    lp.p_L = p.cast<float>();
+    scan.points.push_back(lp);
+  }
+  return scan;
 }
 
 /// Rotation error [deg] and translation error [m] between two poses.

@@ -31,9 +31,9 @@ class HealthMonitor {
 
   /// The estimate starts at t (initialization): the clocks of dead reckoning and keyframes start.
   void start(double t);
-  bool started() const { return started_; }
 
-  /// A keyframe at t, with or without a lidar factor, at velocity v_W. Returns "" or what
+  /// A keyframe at t, with or without a lidar factor, at velocity v_W (the first one starts
+  /// the monitor when start was not called: scan-to-scan without IMU). Returns "" or what
   /// is implausible about its motion ("speed 73.2 m/s above health.max_speed 60").
   std::string keyframe(double t, bool lidar_used, const Vec3& v_W);
 

@@ -31,6 +31,9 @@ class LidarAcceptance {
   /// Checks r (aligned from `guess`, `source_size` source points) in the order inliers,
   /// deviation from the guess, finite Hessian.
   LidarCheck check(const GicpResult& r, const Pose& guess, std::size_t source_size) const;
+  /// The inlier part of check (min_inliers, min_inlier_ratio of source_size), which the
+  /// Scan-To-Scan baseline applies alone.
+  bool enoughInliers(const GicpResult& r, std::size_t source_size) const;
 
  private:
   double min_inlier_ratio_;
