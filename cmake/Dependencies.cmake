@@ -25,6 +25,8 @@ find_package(roslz4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# rosbag2's sqlite3 storage (.db3) is read and written with Debian's libsqlite3.
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 add_library(lion_ros_msgs INTERFACE)
 target_include_directories(lion_ros_msgs SYSTEM INTERFACE
   ${rosbag_storage_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS} ${nav_msgs_INCLUDE_DIRS}

@@ -31,6 +31,14 @@ class Sqlite3BagReader : public RecordingReader {
   /// The `schema` table's version and ros_distro ("" / 0 when absent).
   int schemaVersion() const;
   std::string rosDistro() const;
+  /// The `topics` table's offered_qos_profiles / type_description_hash of topic index
+  /// `topic` ("" when the column is absent); throws std::out_of_range for a bad index.
+  const std::string& offeredQosProfiles(std::size_t topic) const;
+  const std::string& typeDescriptionHash(std::size_t topic) const;
+  /// Whether the file was opened with SQLite's immutable=1 (read-only location, or a
+  /// read-only open that failed on the -wal/-shm files): no locks, no -wal content read.
+  bool openedImmutable() const;
+  std::vector<std::string> warnings() const override;
 
  private:
   struct Impl;
