@@ -42,3 +42,6 @@ add_dependencies(test_cli lion)  # its cases run the binary
 # The MCAP reader tests write files with the reader's own record constants and CRC32
 # (src/io/mcap_records.h, internal to lion_io).
 target_include_directories(test_io PRIVATE ${CMAKE_SOURCE_DIR}/src/io)
+# The MCAP writer tests parse what they write with the same internal record helpers and
+# rebuild conformance files with tests/io/mcap_conformance_gen.h.
+target_include_directories(test_io_mcapw PRIVATE ${CMAKE_SOURCE_DIR}/src/io ${CMAKE_CURRENT_SOURCE_DIR}/io)
