@@ -1,5 +1,7 @@
 #include "lion/sim/imu_model.h"
 
+#include "lion/config/sensor_config.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,6 +29,13 @@ Mat3 drawGain(Rng& rng, double scale_sigma_ppm, double misalignment_sigma_mrad) 
     }
   }
   return K;
+}
+
+/// The reading in the configured output unit (output_unit g: specific force / standard gravity,
+/// as the Livox Mid-360's built-in IMU reports it).
+ImuSample inOutputUnit(ImuSample imu, const ImuModelConfig& c) {
+  if (c.output_unit == "g") imu.acc_B /= kStandardGravity;
+  return imu;
 }
 
 }  // namespace
@@ -195,7 +204,7 @@ void ImuModel::stepVibration(double speed) {
 ImuSample ImuModel::measure(const SplineTrajectory& trajectory, double t) {
   const TrajectoryState state = trajectory.evaluate(t);
   ImuSample imu = idealFromState(state, t, config_.gravity);
-  if (config_.noiseless) return imu;
+  if (config_.noiseless) return inOutputUnit(imu, config_);
   if (!started_) {
     started_ = true;
     t0_ = t;
@@ -235,7 +244,7 @@ ImuSample ImuModel::measure(const SplineTrajectory& trajectory, double t) {
     imu.omega_B += k_g_ * dT;
   }
   imu.t = stamp(t);
-  return imu;
+  return inOutputUnit(imu, config_);
 }
 
 }  // namespace lion::sim

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "lion/core/so3.h"
+#include "lion/sim/livox_pattern.h"
 
 namespace lion::sim {
 namespace {
@@ -264,6 +265,8 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
     az_errors = az_errors || d_az_[r] != 0.0;
   }
   std::vector<double> col_az(n_cols);
+  const bool pattern = spec_.livox_pattern;
+  if (pattern) ray_az_.resize(n_cols * n_rings);
   for (std::size_t c = 0; c < n_cols; ++c) {
     const long long k = k_begin + static_cast<long long>(c);
     const double t = firingTime(k);
@@ -271,15 +274,27 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
     const double rev = revolutions(k);
     const double az = kTwoPi * (rev - std::floor(rev));  // encoder angle, clockwise from x_L
     col_az[c] = az;
-    const double ca = std::cos(az), sa = std::sin(az);
+    const double ca_col = std::cos(az), sa_col = std::sin(az);
     const Pose T_M_L = T_M_B(t) * T_B_L_;
     if (compensate) col_T_L0_L_[c] = T_L0_M * T_M_L;
     const Eigen::Vector3f origin = T_M_L.translation().cast<float>();
     const Mat3 R_M_L = T_M_L.linear();
     for (std::size_t r = 0; r < n_rings; ++r) {
       const std::size_t i = c * n_rings + r;
-      dir_L[i] = Eigen::Vector3f(static_cast<float>(cos_el[r] * ca), static_cast<float>(-cos_el[r] * sa), static_cast<float>(sin_el[r]));
-      const double ce = cos_el_true[r], se = sin_el_true[r];
+      // Spinning: the column's encoder azimuth and the ring's elevation. livox_pattern: the
+      // line's own direction at the firing time.
+      double ca = ca_col, sa = sa_col, cel = cos_el[r], sel = sin_el[r], ce = cos_el_true[r], se = sin_el_true[r];
+      if (pattern) {
+        const LivoxBeam b = LivoxMid360Pattern::beam(t, static_cast<int>(r));
+        ray_az_[i] = b.azimuth;
+        ca = std::cos(b.azimuth);
+        sa = std::sin(b.azimuth);
+        cel = std::cos(b.elevation);
+        sel = std::sin(b.elevation);
+        ce = std::cos(b.elevation + d_el_[r]);
+        se = std::sin(b.elevation + d_el_[r]);
+      }
+      dir_L[i] = Eigen::Vector3f(static_cast<float>(cel * ca), static_cast<float>(-cel * sa), static_cast<float>(sel));
       const double cat = az_errors ? ca * cos_daz[r] - sa * sin_daz[r] : ca;  // cos(az + d_az)
       const double sat = az_errors ? sa * cos_daz[r] + ca * sin_daz[r] : sa;  // sin(az + d_az)
       // Jitter to first order in the (0.2 mrad) angle errors: d/daz and d/del of the
@@ -337,13 +352,14 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
       mix(a, b, chordFraction(x / half_width));
       mix(b, a, chordFraction((spacing - x) / half_width));
     };
-    const double h_spacing = kTwoPi * rev_rate_ * spec_.firing_period;
+    // Spinning: the encoder step; livox_pattern: the step between consecutive firings of a line.
+    const double h_spacing = pattern ? LivoxMid360Pattern::firingStep() : kTwoPi * rev_rate_ * spec_.firing_period;
     if (config_.beam_divergence_h > 0.0) {
       for (std::size_t r = 0; r < n_rings; ++r) {
         for (std::size_t c = 0; c + 1 < n_cols; ++c) pair(castIndex(c, r), castIndex(c + 1, r), h_spacing, 0.5 * config_.beam_divergence_h);
       }
     }
-    if (config_.beam_divergence_v > 0.0) {
+    if (config_.beam_divergence_v > 0.0 && !pattern) {  // the lines of a pattern are no vertical neighbours
       for (std::size_t c = 0; c < n_cols; ++c) {
         for (std::size_t r = 0; r + 1 < n_rings; ++r) {
           pair(castIndex(c, r), castIndex(c, r + 1), spec_.elevations[r + 1] - spec_.elevations[r], 0.5 * config_.beam_divergence_v);
@@ -375,8 +391,9 @@ LidarScan LidarModel::nextSweep(const World& world, const std::function<Pose(dou
       if (dust_active_) {
         for (std::size_t c = 0; c < n_cols; ++c) {
           const double d_az = std::remainder(col_az[c] - dust_az_, kTwoPi);
-          if (std::abs(d_az) > 0.5 * config_.dust_sector) continue;
+          if (!pattern && std::abs(d_az) > 0.5 * config_.dust_sector) continue;
           for (std::size_t r = 0; r < n_rings; ++r) {
+            if (pattern && std::abs(std::remainder(ray_az_[c * n_rings + r] - dust_az_, kTwoPi)) > 0.5 * config_.dust_sector) continue;
             if (dust_rng_.uniform() >= config_.dust_density) continue;
             spurious[c * n_rings + r] = static_cast<float>(dust_rng_.uniform(config_.dust_min_range, config_.dust_max_range));
           }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "lion/sim/lidar_model.h"
+#include "lion/sim/livox_pattern.h"
 
 namespace lion::sim {
 namespace {
@@ -51,8 +52,18 @@ LidarSpec lidarSpec(const std::string& model, double rate, int columns) {
     s.firing_period = 48.0e-6;
     s.max_range = 120.0;
     s.packet_columns = 6;  // 12 blocks of 32 lasers, upper and lower block alternating: 6 firings
+  } else if (model == "livox-mid360") {
+    // Livox Mid-360: 4 lines, non-repetitive pattern over 360 x (-7..+52) deg, a firing of
+    // the 4 lines every 20 us (200 000 points/s), 70 m at 80 % reflectivity (40 m at 10 %
+    // with the scenario's detection_reflectivity) [Livox Mid-360 user manual].
+    using P = LivoxMid360Pattern;
+    for (int i = 0; i < P::kLines; ++i) s.elevations.push_back(0.5 * (P::kMinElevationDeg + P::kMaxElevationDeg) * kDeg);
+    s.firing_period = P::kFiringPeriod;
+    s.max_range = 70.0;
+    s.packet_columns = 24;  // 96 points per UDP packet (Livox SDK2 point cloud data): 24 firings of 4 lines
+    s.livox_pattern = true;
   } else {
-    throw std::invalid_argument("unknown lidar model '" + model + "' (vlp16 | os1-64 | os0-64 | os0-128 | hdl64)");
+    throw std::invalid_argument("unknown lidar model '" + model + "' (vlp16 | os1-64 | os0-64 | os0-128 | hdl64 | livox-mid360)");
   }
   if (columns > 0) s.firing_period = 1.0 / (static_cast<double>(columns) * rate);
   return s;

@@ -4,6 +4,7 @@
 /// bias random walk (continuous-time densities, as in config/ImuConfig: per-sample sigma =
 /// density * sqrt(rate), bias step sigma = random_walk * sqrt(1 / rate)) and non-zero
 /// initial biases. Defaults are those of a VN-100-class MEMS IMU (= ImuConfig defaults).
+/// output_unit g reports the acceleration in g (the last step of every sample).
 ///
 /// Field error sources (issue 17, docs/modules/sim-field.md "## IMU"), each off by default
 /// (the output is then bit-identical to the model without them) and each drawing from a
@@ -44,6 +45,10 @@ struct ImuModelConfig : cfg::Section {
   double initial_accel_bias_sigma = 0.05;     ///< [m/s^2]
   double initial_gyro_bias_sigma = 0.002;     ///< [rad/s]
   bool noiseless = false;               ///< no noise, no biases, no field source (oracle tests)
+  /// Unit of the reported acceleration: mps2 (m/s^2) or g (the reading in m/s^2 divided by
+  /// the standard gravity 9.80665, as the Livox Mid-360's built-in IMU and driver report it).
+  /// The noise and bias keys stay in m/s^2 (the sensor's physics, before the unit).
+  std::string output_unit = "mps2";
 
   // imu-scale-misalignment (per run)
   double gyro_scale_factor_sigma = 0.0;   ///< [ppm] per-axis gyro gain error sigma
@@ -85,6 +90,7 @@ struct ImuModelConfig : cfg::Section {
     v("initial_accel_bias_sigma", initial_accel_bias_sigma, cfg::nonNegative());
     v("initial_gyro_bias_sigma", initial_gyro_bias_sigma, cfg::nonNegative());
     v("noiseless", noiseless);
+    v("output_unit", output_unit, cfg::oneOf({"mps2", "g"}), "unit of the reported acceleration: mps2 or g");
     v("gyro_scale_factor_sigma", gyro_scale_factor_sigma, cfg::range(0.0, 1.0e5), "per-axis gyro gain error sigma, drawn per run [ppm]");
     v("accel_scale_factor_sigma", accel_scale_factor_sigma, cfg::range(0.0, 1.0e5), "per-axis accelerometer gain error sigma, drawn per run [ppm]");
     v("gyro_misalignment_sigma", gyro_misalignment_sigma, cfg::range(0.0, 100.0), "sigma of each off-diagonal gyro axis term, drawn per run [mrad]");

@@ -1,5 +1,6 @@
 #pragma once
-/// Simulated spinning lidar (presets: VLP-16, OS1-64, OS0-64, OS0-128, HDL-64E).
+/// Simulated lidar: spinning presets (VLP-16, OS1-64, OS0-64, OS0-128, HDL-64E) and the
+/// Livox Mid-360 (`livox-mid360`: 4 lines, a non-repetitive pattern, lion/sim/livox_pattern.h).
 ///
 /// Timing: the head turns at rate * (1 + e) revolutions per second (e drawn per run, a
 /// free-running motor) and fires a column every firing_period seconds (VLP-16: 55.296 us,
@@ -8,6 +9,12 @@
 /// azimuths therefore differ from sweep to sweep. The scan stamp is the time of the
 /// sweep's first column (sweep start, as the Velodyne driver stamps); each point carries
 /// dt = its column's firing time - stamp, in [0, 1 / rate).
+///
+/// livox-mid360: a column is one firing of the 4 lines every 20 us, each line along its own
+/// direction of LivoxMid360Pattern at the firing time (ring = line 0..3); a frame is the set
+/// of firings in one 1 / rate window of the device clock (the same sweep bookkeeping: the
+/// "revolutions" count frames), stamped with its first firing. Mixed pixels pair consecutive
+/// firings of a line only (no vertical neighbours in a non-repetitive pattern).
 ///
 /// Geometry: each column is cast from the lidar pose at its own firing time,
 /// T_M_L(t) = T_M_B(t) * T_B_L (motion distortion), with a small beam-angle jitter; the
@@ -34,11 +41,11 @@
 namespace lion::sim {
 
 struct LidarModelConfig : cfg::Section {
-  std::string model = "vlp16";          ///< vlp16 | os1-64 | os0-64 | os0-128 | hdl64
+  std::string model = "vlp16";          ///< vlp16 | os1-64 | os0-64 | os0-128 | hdl64 | livox-mid360
   double rate = 10.0;                   ///< nominal revolutions per second [Hz]
   double rate_error_sigma = 0.002;      ///< per-run fractional motor speed error std [-]
   double min_range = 0.4;               ///< [m]
-  double max_range = 0.0;               ///< [m] (0: the model's, VLP-16 100 m, OS1-64 120 m, OS0 50 m, HDL-64E 120 m)
+  double max_range = 0.0;               ///< [m] (0: the model's, VLP-16 100 m, OS1-64 120 m, OS0 50 m, HDL-64E 120 m, Mid-360 70 m)
   /// Columns (firings) per revolution (0: the model's: VLP-16 and HDL-64E fire at a fixed
   /// period, 55.296 us and 48 us; the Ouster presets 1024 per revolution). When set, a column
   /// is fired every 1 / (columns * rate) s.
@@ -99,7 +106,7 @@ struct LidarModelConfig : cfg::Section {
 
   template <class V>
   void visit(V& v) {
-    v("model", model, cfg::oneOf({"vlp16", "os1-64", "os0-64", "os0-128", "hdl64"}));
+    v("model", model, cfg::oneOf({"vlp16", "os1-64", "os0-64", "os0-128", "hdl64", "livox-mid360"}));
     v("rate", rate, cfg::range(1.0, 50.0));
     v("rate_error_sigma", rate_error_sigma, cfg::range(0.0, 0.1));
     v("min_range", min_range, cfg::nonNegative());
@@ -147,10 +154,11 @@ struct LidarModelConfig : cfg::Section {
 /// Fixed geometry of a lidar model.
 struct LidarSpec {
   std::string name;
-  std::vector<double> elevations;       ///< [rad], index = ring (0 lowest)
+  std::vector<double> elevations;       ///< [rad], index = ring (0 lowest); livox-mid360: one entry per line (its mean elevation; the beams follow the pattern)
   double firing_period = 0.0;           ///< column period [s]
   double max_range = 100.0;             ///< [m]
   int packet_columns = 1;               ///< columns per data packet (VLP-16: 12 blocks x 2 firings = 24)
+  bool livox_pattern = false;           ///< beam directions from LivoxMid360Pattern (not ring elevation x encoder azimuth)
 };
 /// columns > 0 overrides the model's firing period with 1 / (columns * rate).
 LidarSpec lidarSpec(const std::string& model, double rate, int columns = 0);
@@ -211,6 +219,7 @@ class LidarModel {
   std::vector<RayHit> hits_;
   std::vector<Eigen::Vector3f> dir_L_;
   std::vector<float> col_dt_;
+  std::vector<double> ray_az_;       ///< livox_pattern: nominal azimuth of ray c * n_rings + r [rad]
   std::vector<Pose, Eigen::aligned_allocator<Pose>> col_T_L0_L_;  ///< motion_compensated: column pose in L(stamp)
   // Field error sources (each its own stream, see the config).
   std::uint64_t seed_ = 0;
