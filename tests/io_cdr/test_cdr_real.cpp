@@ -33,5 +33,63 @@ TEST(CdrReal, TalkerStringsDecode) {
   for (const std::string& s : strings) EXPECT_TRUE(std::regex_match(s, hello)) << s;
 }
 
+const std::string kCdrTest = std::string(LION_SHARED_DIR) + "/data/rosbag2_test_bags/mcap_cdr_test/cdr_test_0.mcap";
+
+/// test_msgs/msg/BasicTypes in the order of its .msg, checked against Defaults.msg's values.
+void expectDefaults(CdrReader& r) {
+  EXPECT_TRUE(r.boolean());
+  EXPECT_EQ(r.u8(), 50);    // byte
+  EXPECT_EQ(r.u8(), 100);   // char
+  EXPECT_EQ(r.f32(), 1.125f);
+  EXPECT_EQ(r.f64(), 1.125);  // 8-aligned: after 4 bytes of padding in the first element
+  EXPECT_EQ(r.i8(), -50);
+  EXPECT_EQ(r.u8(), 200);
+  EXPECT_EQ(r.i16(), -1000);
+  EXPECT_EQ(r.u16(), 2000);
+  EXPECT_EQ(r.i32(), -30000);
+  EXPECT_EQ(r.u32(), 60000u);
+  EXPECT_EQ(r.i64(), -40000000);
+  EXPECT_EQ(r.u64(), 50000000u);
+}
+
+TEST(CdrReal, RosbagArraysDefaultsAreEightByteAligned) {
+  if (!std::filesystem::exists(kCdrTest)) GTEST_SKIP() << "rosbag2 test bag not found: " << kCdrTest;
+  McapReader reader(kCdrTest);
+  McapMessage msg;
+  std::size_t checked = 0;
+  while (reader.next(msg)) {
+    if (msg.channel->topic == "/test_topic") {  // test_msgs/msg/BasicTypes: int32_value = 123, the rest 0
+      CdrReader r(msg.data);
+      r.skip(3);      // bool, byte, char
+      EXPECT_EQ(r.f32(), 0.0f);
+      EXPECT_EQ(r.f64(), 0.0);
+      r.skip(2);      // int8, uint8
+      EXPECT_EQ(r.i16(), 0);
+      EXPECT_EQ(r.u16(), 0);
+      EXPECT_EQ(r.i32(), 123);
+      EXPECT_EQ(r.u32(), 0u);
+      EXPECT_EQ(r.i64(), 0);
+      EXPECT_EQ(r.u64(), 0u);
+      EXPECT_EQ(r.remaining(), 0u);
+      ++checked;
+    }
+    if (msg.channel->topic != "/array_topic") continue;
+    // test_msgs/msg/Arrays: its defaults_values (Defaults[3]) start at offset 355 from the
+    // header (bool at an odd offset: the first element's float64 needs 4 bytes of padding
+    // to reach a multiple of 8, the next two none). Read the three in a row.
+    CdrReader r(msg.data);
+    r.skip(355);
+    ASSERT_EQ(msg.data[4 + 355], 1);
+    ASSERT_EQ(msg.data[4 + 356], 50);
+    for (int i = 0; i < 3; ++i) {
+      SCOPED_TRACE(i);
+      expectDefaults(r);
+    }
+    EXPECT_EQ(r.position(), 504u);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7u);
+}
+
 }  // namespace
 }  // namespace lion
