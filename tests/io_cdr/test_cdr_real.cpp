@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
+#include <algorithm>
+#include <cctype>
 
 #include "lion/io/cdr.h"
 #include "lion/io/mcap_reader.h"
@@ -29,8 +30,14 @@ TEST(CdrReal, TalkerStringsDecode) {
     EXPECT_LT(r.remaining(), 4u);  // at most the padding to a multiple of 4
   }
   ASSERT_EQ(strings.size(), 10u);
-  const std::regex hello("Hello, world! [0-9]+");  // rosbag2's test talker
-  for (const std::string& s : strings) EXPECT_TRUE(std::regex_match(s, hello)) << s;
+  const std::string hello = "Hello, world! ";  // rosbag2's test talker, then the count
+  for (std::size_t i = 0; i < strings.size(); ++i) {
+    const std::string& s = strings[i];
+    ASSERT_EQ(s.rfind(hello, 0), 0u) << s;
+    const std::string count = s.substr(hello.size());
+    EXPECT_TRUE(!count.empty() && std::all_of(count.begin(), count.end(), [](char c) { return std::isdigit(c) != 0; }))
+        << s;
+  }
 }
 
 const std::string kCdrTest = std::string(LION_SHARED_DIR) + "/data/rosbag2_test_bags/mcap_cdr_test/cdr_test_0.mcap";

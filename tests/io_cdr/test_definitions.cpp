@@ -1,7 +1,6 @@
 // ros2MessageDefinition: the concatenated .msg texts as rosbag2's MCAP storage writes them.
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 #include <stdexcept>
 
@@ -30,8 +29,11 @@ TEST(Ros2MessageDefinition, ImuIsItsTextThenEachDependencyOnceSortedDepthFirst) 
 
 std::vector<std::string> msgLines(const std::string& def) {
   std::vector<std::string> out;
-  const std::regex re("\nMSG: ([^\n]*)\n");
-  for (std::sregex_iterator it(def.begin(), def.end(), re), end; it != end; ++it) out.push_back((*it)[1]);
+  const std::string tag = "\nMSG: ";
+  for (std::size_t at = def.find(tag); at != std::string::npos; at = def.find(tag, at + 1)) {
+    const std::size_t begin = at + tag.size();
+    out.push_back(def.substr(begin, def.find('\n', begin) - begin));
+  }
   return out;
 }
 
