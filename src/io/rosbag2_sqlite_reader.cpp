@@ -26,6 +26,7 @@ struct Sqlite3BagReader::Impl {
   SqliteStatement messages;
   bool started = false, done = false;
   std::vector<std::string> warnings;
+  std::string error;  ///< the BagError that stopped next() ("" while none)
 
   ~Impl() {
     messages = SqliteStatement();  // finalized before the connection closes
@@ -45,7 +46,18 @@ struct Sqlite3BagReader::Impl {
   }
 
   bool next(RecordedMessage& out) {
+    // After an error the statement would restart from the first row: the error stays.
+    if (!error.empty()) throw BagError(error);
     if (done) return false;
+    try {
+      return step(out);
+    } catch (const BagError& e) {
+      error = e.what();
+      throw;
+    }
+  }
+
+  bool step(RecordedMessage& out) {
     if (!started) start();
     while (messages.step()) {
       const auto it = index_of_id.find(messages.columnInt(0));

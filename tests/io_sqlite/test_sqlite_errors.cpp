@@ -109,6 +109,64 @@ TEST(Sqlite3BagErrors, DamagedPagesAreCorrupt) {
   EXPECT_ERROR_MENTIONS(msg, path, "corrupt");
 }
 
+/// A page (4096 bytes) of the `messages` overflow chains whose next-page pointer is set:
+/// found with the dbstat table, checked in the file.
+std::uint32_t innerOverflowPage(const std::string& path) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db,
+                               "SELECT pageno FROM dbstat WHERE name = 'messages' AND pagetype = 'overflow' "
+                               "ORDER BY pageno DESC",
+                               -1, &st, nullptr),
+            SQLITE_OK)
+      << sqlite3_errmsg(db);
+  std::vector<std::uint32_t> pages;
+  while (sqlite3_step(st) == SQLITE_ROW) pages.push_back(static_cast<std::uint32_t>(sqlite3_column_int64(st, 0)));
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  std::ifstream f(path, std::ios::binary);
+  for (const std::uint32_t p : pages) {
+    unsigned char next[4] = {};
+    f.seekg(static_cast<std::streamoff>(p - 1) * 4096);
+    f.read(reinterpret_cast<char*>(next), 4);
+    if (next[0] | next[1] | next[2] | next[3]) return p;
+  }
+  return 0;
+}
+
+TEST(Sqlite3BagErrors, CorruptionMetWhileReadingIsABagError) {
+  test::TempDir dir("midread");
+  const std::string path = dir.file("midread.db3");
+  {
+    Sqlite3BagWriter w(path);
+    const auto id = w.addTopic("/big", "std_msgs/msg/String", "cdr", "", "");
+    std::vector<std::uint8_t> data(20000, 7);  // overflow chains of about 5 pages
+    for (int i = 0; i < 100; ++i) w.write(id, i, data.data(), data.size());
+  }
+  const std::uint32_t page = innerOverflowPage(path);
+  ASSERT_GT(page, 1u);
+  {
+    // The chain's next-page pointer beyond the file: the catalogue (which reads no
+    // overflow pages) passes, the blob read of that message fails.
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(static_cast<std::streamoff>(page - 1) * 4096);
+    const char bad[4] = {0x7f, 0x00, 0x00, 0x00};
+    f.write(bad, 4);
+  }
+  Sqlite3BagReader r(path);
+  RecordedMessage m;
+  std::size_t read = 0;
+  const std::string msg = bagErrorOf([&] {
+    while (r.next(m)) ++read;
+  });
+  EXPECT_ERROR_MENTIONS(msg, path, "corrupt");
+  EXPECT_GT(read, 0u);
+  EXPECT_LT(read, 100u);
+  // The error stays: no restart from the first message.
+  EXPECT_EQ(bagErrorOf([&] { r.next(m); }), msg);
+}
+
 TEST(Sqlite3BagErrors, LockedDatabaseFailsWithinSeconds) {
   test::TempDir dir("locked");
   const std::string path = dir.file("locked.db3");
