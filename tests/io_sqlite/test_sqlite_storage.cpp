@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
-#include <regex>
 
 #include "lion/io/rosbag2_sqlite.h"
 #include "sqlite_test_util.h"
@@ -145,7 +144,7 @@ TEST(Sqlite3BagReaderShared, TalkerTopicDecodesAsStdMsgsStringCdr) {
   reader.selectTopics({topic});
   const auto msgs = readAll(reader);
   ASSERT_EQ(msgs.size(), 10u);
-  const std::regex text_re("Hello,? [Ww]orld[!:]? ([0-9]+)");
+  const std::string prefix = "Hello, world! ";  // the talker's text, then the count
   for (std::size_t i = 0; i < msgs.size(); ++i) {
     const auto& d = msgs[i].data;
     EXPECT_EQ(msgs[i].topic, topic);
@@ -160,9 +159,11 @@ TEST(Sqlite3BagReaderShared, TalkerTopicDecodesAsStdMsgsStringCdr) {
     ASSERT_LE(8u + len, d.size());
     EXPECT_EQ(d[8 + len - 1], 0) << "the CDR string's NUL";
     const std::string text(reinterpret_cast<const char*>(d.data() + 8), len - 1);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_match(text, m, text_re)) << text;
-    EXPECT_EQ(std::stoul(m[1].str()), i) << text;
+    ASSERT_EQ(text.rfind(prefix, 0), 0u) << text;
+    const std::string number = text.substr(prefix.size());
+    ASSERT_FALSE(number.empty()) << text;
+    ASSERT_EQ(number.find_first_not_of("0123456789"), std::string::npos) << text;
+    EXPECT_EQ(std::stoul(number), i) << text;
   }
 }
 
