@@ -1,5 +1,6 @@
 // lion run BAG [--config FILE] [--method lion|scan-to-scan|wio|hero] --out DIR [--force] [--map FILE]
 #include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "lion/config/lion_config.h"
 #include "lion/estimator/run_verdict.h"
 #include "lion/io/bag_reader.h"
+#include "lion/io/static_tf.h"
 #include "lion/io/point_cloud_file.h"
 #include "lion/lidar/voxel_map_accumulator.h"
 #include "lion/pipeline/factory.h"
@@ -179,9 +181,35 @@ std::string interruption(const lion::FeedResult& fed) {
   return by + buf;
 }
 
+/// Whether the config file writes extrinsics.T_B_L itself.
+bool configSetsExtrinsic(const std::string& file) {
+  if (file.empty()) return false;
+  const YAML::Node root = YAML::LoadFile(file);
+  return root.IsMap() && root["extrinsics"] && root["extrinsics"].IsMap() && root["extrinsics"]["T_B_L"];
+}
+
+/// T_B_L from the config or the recording's /tf_static (extrinsics.from_tf), printed.
+void resolveExtrinsic(const RunOptions& o, lion::LionConfig& config) {
+  lion::StaticExtrinsic tf;
+  try {
+    tf = lion::readStaticExtrinsic(o.bag, config.imu.topic, config.lidar.topic);
+  } catch (const lion::BagError& e) {
+    tf.why_not = e.what();
+  }
+  const lion::ExtrinsicChoice c = lion::chooseExtrinsic(config, configSetsExtrinsic(o.config_file), tf);
+  config.extrinsics.T_B_L = lion::PoseConfig::fromPose(c.T_B_L);
+  spdlog::info("extrinsic T_B_L from {}: {}", c.source, lion::describeExtrinsic(c.T_B_L));
+  if (!c.warning.empty()) spdlog::warn("{}", c.warning);
+  if (!tf.found && config.extrinsics.from_tf && c.source != "config file") {
+    spdlog::warn("no extrinsic in the recording ({}): T_B_L is the identity; set extrinsics.T_B_L in a config file "
+                 "if the lidar is not at the IMU", tf.why_not);
+  }
+}
+
 void run(const RunOptions& o) {
-  const lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
+  lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   const lion::PipelineMethod method = lion::parsePipelineMethod(o.method);
+  resolveExtrinsic(o, config);
   lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));
   checkSensors(reader, method, config);
   if (!o.map_file.empty() && method != lion::PipelineMethod::kLion && method != lion::PipelineMethod::kHero) {
@@ -217,7 +245,8 @@ void run(const RunOptions& o) {
 
   const lion::PipelineSummary s = pipeline->summary();
   const double span = fed.all.span(), wall = fed.wall_seconds;
-  std::printf("lion run (%s) on %s\n", methodLabel(s).c_str(), o.bag.c_str());
+  std::printf("lion run (%s) on %s (%s)\n", methodLabel(s).c_str(), o.bag.c_str(),
+              reader.recording().describe().c_str());
   if (s.estimator) printEstimatorSummary(*s.estimator, span, wall);
   if (s.wio) printWioSummary(s, span, wall);
   if (s.supervisor) printSupervisorSummary(s);
@@ -234,14 +263,29 @@ void run(const RunOptions& o) {
     out_dir.end(why);
     throw lion::cli::CommandFailure("run " + why, lion::cli::Interrupt::exitCode());
   }
+  for (const std::string& w : reader.recording().warnings()) spdlog::warn("{}", w);
+  const std::vector<std::string> damage = reader.recording().damage();
+  if (!damage.empty()) {
+    for (const std::string& w : damage) spdlog::error("{}", w);
+    const std::string why = "the recording is damaged (" + damage.front() +
+                            "); the outputs cover the messages before the damage";
+    out_dir.end("failed: " + why);
+    throw lion::cli::CommandFailure(why);
+  }
   out_dir.end(s.failure.empty() ? "complete" : "failed: " + s.failure);
   if (!s.failure.empty()) throw lion::cli::CommandFailure(s.failure);
 }
 
 lion::cli::CommandRegistrar reg(40, [](CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
-  auto* sub = app.add_subcommand("run", "Run LION (or scan-to-scan, WIO, the HeRO supervisor) on a ROS1 bag");
-  sub->add_option("bag", o->bag, "ROS1 bag with IMU, lidar (and wheel) topics")->required()->check(CLI::ExistingFile);
+  auto* sub = app.add_subcommand(
+      "run", "Run LION (or scan-to-scan, WIO, the HeRO supervisor) on a recording (ROS 1 bag, rosbag2 directory, MCAP, "
+             "sqlite3)");
+  sub->add_option("bag", o->bag,
+                  "ROS 1 .bag, rosbag2 directory, .mcap or .db3 with IMU, lidar (and wheel) topics (format told from "
+                  "the content)")
+      ->required()
+      ->check(CLI::ExistingPath);
   sub->add_option("--config", o->config_file, "YAML config (e.g. calibration.yaml from lion simulate)")
       ->check(CLI::ExistingFile);
   sub->add_option("--method", o->method, "lion | scan-to-scan | wio | hero")

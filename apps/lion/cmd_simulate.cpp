@@ -1,5 +1,6 @@
-// lion simulate --scenario NAME|FILE.yaml --out DIR [--duration S] [--seed N]:
-// simulates a scenario and writes DIR/<name>.bag, groundtruth.tum, calibration.yaml, world.svg.
+// lion simulate --scenario NAME|FILE.yaml --out DIR [--duration S] [--seed N] [--format F]:
+// simulates a scenario and writes DIR/<name>.bag (or the rosbag2 directory DIR/<name>/),
+// groundtruth.tum, calibration.yaml, world.svg.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -20,6 +21,7 @@ struct SimulateOptions {
   double duration = 0.0;
   std::uint64_t seed = 1;
   std::string realism;  ///< empty: the scenario's
+  std::string format = "ros1";
 };
 
 lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
@@ -36,6 +38,11 @@ lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
                   "Realism profile over the scenario's own: ideal (no field error sources) or field (every source "
                   "at its documented magnitude, docs/modules/sim-field.md); default: the scenario's `realism` key")
       ->check(CLI::IsMember({"ideal", "field"}));
+  sub->add_option("--format", opts->format,
+                  "Recording format: ros1 (<name>.bag), mcap or sqlite3 (a rosbag2 directory <name>/ with "
+                  "metadata.yaml, CDR messages, ROS 2 type names); the messages are the same in every format")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ros1", "mcap", "sqlite3"}));
   sub->callback([opts] {
     std::string path;
     try {
@@ -53,8 +60,10 @@ lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
     lion::sim::Simulator sim(scenario, so);
     const auto t1 = std::chrono::steady_clock::now();
     lion::cli::Interrupt interrupt;  // SIGINT / SIGTERM end the simulation there, the bag closed whole
+    const lion::sim::SimOutputNames names =
+        lion::sim::defaultOutputNames(scenario, lion::sim::parseSimBagFormat(opts->format));
     const lion::sim::SimOutputResult r =
-        lion::sim::writeSimulation(sim, opts->out_dir, {}, [] { return lion::cli::Interrupt::requested(); });
+        lion::sim::writeSimulation(sim, opts->out_dir, names, [] { return lion::cli::Interrupt::requested(); });
     const auto t2 = std::chrono::steady_clock::now();
     const double setup_s = std::chrono::duration<double>(t1 - t0).count();
     const double run_s = std::chrono::duration<double>(t2 - t1).count();

@@ -90,22 +90,6 @@ void checkSerializedPointCloud2(const std::vector<std::uint8_t>& bytes) {
   w.skip(1, "is_dense");
 }
 
-LidarScan decodeSerializedCloud(std::vector<std::uint8_t>& bytes, const ros::Time& record_time, CloudDecoder& decoder,
-                                const std::string& where) {
-  sensor_msgs::PointCloud2 msg;
-  try {
-    checkSerializedPointCloud2(bytes);
-    msg = deserializeMessage<sensor_msgs::PointCloud2>(bytes);
-  } catch (const std::runtime_error& e) {  // a length prefix past the end, an overrun
-    throw PointCloudError(e.what());
-  }
-  std::vector<std::uint8_t>().swap(bytes);
-  const double stamp = stampOrRecordTime(msg.header.stamp, record_time);
-  RawPointCloud raw = toRawPointCloud(std::move(msg));
-  raw.stamp = stamp;
-  return decoder.decode(raw, where);
-}
-
 RawPointCloud toRawPointCloud(sensor_msgs::PointCloud2&& msg) {
   RawPointCloud c;
   c.stamp = msg.header.stamp.toSec();

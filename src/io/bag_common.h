@@ -46,13 +46,6 @@ M deserializeMessage(std::vector<std::uint8_t>& bytes) {
   return msg;
 }
 
-/// A serialized sensor_msgs/PointCloud2 (a bag message's bytes) as a LidarScan, as the
-/// bag reader decodes it: lengths checked, deserialized, decoded with the topic's decoder
-/// (stamp 0: the record time). Throws PointCloudError naming the problem, for any malformed
-/// bytes. `bytes` is consumed.
-LidarScan decodeSerializedCloud(std::vector<std::uint8_t>& bytes, const ros::Time& record_time, CloudDecoder& decoder,
-                                const std::string& where);
-
 /// Moves the data out of msg.
 RawPointCloud toRawPointCloud(sensor_msgs::PointCloud2&& msg);
 

@@ -1,37 +1,78 @@
-// BagReader: IMU, lidar and wheel messages of a ROS1 bag as one stream in header-stamp order.
+// BagReader: IMU, lidar and wheel messages of a recording (ROS 1 bag, MCAP, sqlite3,
+// rosbag2 directory) as one stream in header-stamp order.
 #include "lion/io/bag_reader.h"
 
-#include <rosbag/exceptions.h>
-#include <rosbag/view.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <algorithm>
 #include <set>
 
-#include "bag_common.h"
 #include "lion/config/lion_config.h"
 #include "lion/core/log_limiter.h"
+#include "lion/io/recording.h"
 #include "lion/io/ros_convert.h"
+#include "message_decode.h"
 
 namespace lion {
 namespace {
 
-constexpr const char* kImuType = "sensor_msgs/Imu";
-constexpr const char* kCloudType = "sensor_msgs/PointCloud2";
-constexpr const char* kOdomType = "nav_msgs/Odometry";
+using detail::MsgKind;
+
+/// Whether a topic of this message type can feed this sensor.
+bool feeds(SensorMessage::Kind sensor, MsgKind type) {
+  switch (sensor) {
+    case SensorMessage::Kind::kImu: return type == MsgKind::kImu;
+    case SensorMessage::Kind::kLidar: return type == MsgKind::kPointCloud2 || type == MsgKind::kLivoxCustom;
+    case SensorMessage::Kind::kWheel:
+      return type == MsgKind::kOdometry || type == MsgKind::kTwistStamped ||
+             type == MsgKind::kTwistWithCovarianceStamped;
+  }
+  return false;
+}
+
+const char* expectedTypes(SensorMessage::Kind sensor) {
+  switch (sensor) {
+    case SensorMessage::Kind::kImu: return "sensor_msgs/Imu";
+    case SensorMessage::Kind::kLidar: return "sensor_msgs/PointCloud2 or livox_ros_driver(2)/CustomMsg";
+    case SensorMessage::Kind::kWheel:
+      return "nav_msgs/Odometry, geometry_msgs/TwistStamped or geometry_msgs/TwistWithCovarianceStamped";
+  }
+  return "";
+}
+
+/// A configured topic of the recording, and how to decode it.
+struct TopicPlan {
+  SensorMessage::Kind sensor = SensorMessage::Kind::kImu;
+  MsgKind type = MsgKind::kOther;
+};
 
 std::int64_t toNs(double t) { return static_cast<std::int64_t>(std::llround(t * 1e9)); }
 
+/// Messages of different sensors with the same stamp come out IMU, wheel, lidar (the IMU
+/// sample at t before what is integrated up to t): the order does not depend on how the
+/// container interleaves them (a ROS 1 bag's index and an MCAP's write order differ), so
+/// every format of one recording feeds the same sequence.
+int tieRank(SensorMessage::Kind k) {
+  switch (k) {
+    case SensorMessage::Kind::kImu: return 0;
+    case SensorMessage::Kind::kWheel: return 1;
+    case SensorMessage::Kind::kLidar: return 2;
+  }
+  return 3;
+}
+
 struct Pending {
   std::int64_t stamp_ns = 0;
-  std::uint64_t seq = 0;  ///< read order: ties broken deterministically
+  std::uint64_t seq = 0;  ///< read order: ties within one sensor broken by it
   std::string topic;
   SensorMessage msg;
 };
 struct Later {
   bool operator()(const Pending& a, const Pending& b) const {
-    return a.stamp_ns != b.stamp_ns ? a.stamp_ns > b.stamp_ns : a.seq > b.seq;
+    if (a.stamp_ns != b.stamp_ns) return a.stamp_ns > b.stamp_ns;
+    const int ra = tieRank(a.msg.kind), rb = tieRank(b.msg.kind);
+    return ra != rb ? ra > rb : a.seq > b.seq;
   }
 };
 
@@ -55,12 +96,11 @@ BagReaderOptions bagReaderOptionsFromConfig(const LionConfig& config) {
 struct BagReader::Impl {
   std::string path;
   BagReaderOptions options;
-  rosbag::Bag bag;
-  std::unique_ptr<rosbag::View> view;
-  rosbag::View::iterator it;
+  std::unique_ptr<RecordingReader> recording;
   bool exhausted = false;
   std::uint64_t read_count = 0;
-  std::map<std::string, SensorMessage::Kind> kinds;
+  std::map<std::size_t, TopicPlan> plans;  ///< by topic index of the recording
+  RecordedMessage raw;
 
   std::vector<Pending> buffer;  ///< min-heap on (stamp, seq) through std::push_heap/pop_heap
   std::int64_t window_ns = 0;
@@ -77,65 +117,56 @@ struct BagReader::Impl {
   }
 
   void checkTopics() {
-    std::map<std::string, std::set<std::string>> types;  // topic -> datatypes in the bag
-    rosbag::View all(bag);
-    for (const rosbag::ConnectionInfo* c : all.getConnections()) types[c->topic].insert(c->datatype);
-    const std::pair<const std::string*, std::pair<SensorMessage::Kind, const char*>> wanted[] = {
-        {&options.imu_topic, {SensorMessage::Kind::kImu, kImuType}},
-        {&options.lidar_topic, {SensorMessage::Kind::kLidar, kCloudType}},
-        {&options.wheel_topic, {SensorMessage::Kind::kWheel, kOdomType}}};
-    for (const auto& [topic, kind_type] : wanted) {
+    const std::vector<RecordingTopic>& topics = recording->topics();
+    const std::pair<const std::string*, SensorMessage::Kind> wanted[] = {
+        {&options.imu_topic, SensorMessage::Kind::kImu},
+        {&options.lidar_topic, SensorMessage::Kind::kLidar},
+        {&options.wheel_topic, SensorMessage::Kind::kWheel}};
+    std::set<std::string> used;
+    for (const auto& [topic, sensor] : wanted) {
       if (topic->empty()) continue;
-      if (kinds.count(*topic)) throw BagError("bag '" + path + "': topic " + *topic + " is configured for two sensors");
-      auto found = types.find(*topic);
-      if (found == types.end()) {
+      if (!used.insert(*topic).second) throw BagError("bag '" + path + "': topic " + *topic + " is configured for two sensors");
+      std::size_t index = topics.size();
+      for (std::size_t i = 0; i < topics.size(); ++i) {
+        if (topics[i].name == *topic) index = i;
+      }
+      if (index == topics.size()) {
         std::string present;
-        for (const auto& [t, ty] : types) present += (present.empty() ? "" : ", ") + t;
-        const std::string msg = "bag '" + path + "': topic " + *topic + " (" + kind_type.second +
+        for (const RecordingTopic& t : topics) present += (present.empty() ? "" : ", ") + t.name;
+        const std::string msg = "bag '" + path + "': topic " + *topic + " (" + expectedTypes(sensor) +
                                 ") not found; topics in the bag: " + (present.empty() ? "none" : present);
         if (options.require_all_topics) throw BagError(msg);
         spdlog::warn("{}", msg);
         continue;
       }
-      for (const std::string& type : found->second) {
-        if (type != kind_type.second) {
-          throw BagError("bag '" + path + "': topic " + *topic + " has type " + type + ", expected " +
-                         kind_type.second);
-        }
+      const RecordingTopic& t = topics[index];
+      const MsgKind type = detail::msgKindOf(t.type);
+      if (!feeds(sensor, type)) {
+        throw BagError("bag '" + path + "': topic " + *topic + " has type " + t.type + ", expected " +
+                       expectedTypes(sensor));
       }
-      kinds[*topic] = kind_type.first;
+      if (const std::string why = detail::encodingProblem(t); !why.empty()) throw BagError("bag '" + path + "': " + why);
+      plans[index] = TopicPlan{sensor, type};
     }
   }
 
-  /// Reads and decodes the next bag message into the reorder buffer; false at the end.
+  /// Reads and decodes the next message into the reorder buffer; false at the end.
   bool readOne() {
-    if (it == view->end()) return false;
-    const rosbag::MessageInstance& m = *it;
-    const std::string topic = m.getTopic();
+    if (!recording->next(raw)) return false;
+    const RecordingTopic& rt = recording->topics()[raw.topic];
+    const std::string& topic = rt.name;
     ++read_count;
+    auto plan = plans.find(raw.topic);
+    if (plan == plans.end()) return true;  // a topic not asked for (a container that cannot filter)
     Pending p;
     p.topic = topic;
     p.seq = read_count;
-    std::vector<std::uint8_t> bytes;
     try {
-      bytes = detail::serializedBytes(m);
-    } catch (const std::exception& e) {
-      throw BagError(where(topic) + ": cannot be read (corrupted bag?): " + e.what());
+      decode(rt, plan->second, p.msg);
+    } catch (const std::exception& e) {  // the message's bytes, not the container's framing: skip it
+      skipUndecodable(topic, nsToSeconds(raw.log_time_ns), e.what());
+      return true;
     }
-    bool decoded = true;
-    try {
-      decode(m, kinds.at(topic), bytes, p.msg);
-    } catch (const std::exception& e) {  // the message's bytes, not the bag's framing: skip it
-      skipUndecodable(topic, m.getTime().toSec(), e.what());
-      decoded = false;
-    }
-    try {
-      ++it;
-    } catch (const std::exception& e) {
-      throw BagError("bag '" + path + "': cannot step past message #" + std::to_string(read_count) +
-                     " (corrupted bag?): " + e.what());
-    }
-    if (!decoded) return true;
     p.stamp_ns = toNs(p.msg.t);
     if (any_emitted && p.stamp_ns < last_emitted_ns) {
       if (stats.dropped_late++ == 0) {
@@ -162,25 +193,27 @@ struct BagReader::Impl {
     }
   }
 
-  void decode(const rosbag::MessageInstance& m, SensorMessage::Kind kind, std::vector<std::uint8_t>& bytes,
-              SensorMessage& out) {
-    out.kind = kind;
-    switch (kind) {
-      case SensorMessage::Kind::kImu: {
-        const auto msg = detail::deserializeMessage<sensor_msgs::Imu>(bytes);
-        out.t = stampSeconds(msg.header.stamp, m.getTime());
-        out.imu = imuFromMsg(msg, out.t);
+  void decode(const RecordingTopic& rt, const TopicPlan& plan, SensorMessage& out) {
+    out.kind = plan.sensor;
+    switch (plan.sensor) {
+      case SensorMessage::Kind::kImu:
+        out.imu = detail::decodeImu(rt, raw.data, raw.log_time_ns);
+        out.t = out.imu.t;
         break;
-      }
-      case SensorMessage::Kind::kWheel: {
-        const auto msg = detail::deserializeMessage<nav_msgs::Odometry>(bytes);
-        out.t = stampSeconds(msg.header.stamp, m.getTime());
-        out.wheel = wheelFromMsg(msg, out.t, options.wheel_speed_noise, options.wheel_yaw_rate_noise);
+      case SensorMessage::Kind::kWheel:
+        out.wheel = detail::decodeWheel(rt, plan.type, raw.data, raw.log_time_ns, options.wheel_speed_noise,
+                                        options.wheel_yaw_rate_noise);
+        out.t = out.wheel.t;
         break;
-      }
       case SensorMessage::Kind::kLidar: {
         if (!clouds) clouds = std::make_unique<CloudDecoder>(options.cloud);
-        out.lidar = detail::decodeSerializedCloud(bytes, m.getTime(), *clouds, where(m.getTopic()));
+        RawPointCloud cloud;
+        try {
+          cloud = detail::decodeCloud(rt, plan.type, raw.data, raw.log_time_ns);
+        } catch (const CdrError& e) {
+          throw PointCloudError(e.what());
+        }
+        out.lidar = clouds->decode(cloud, where(rt.name));
         out.t = out.lidar.stamp;
         stats.dropped_points += out.lidar.dropped_invalid;
         break;
@@ -202,22 +235,15 @@ BagReader::BagReader(const std::string& path, BagReaderOptions options) : impl_(
   d.options = std::move(options);
   if (!(d.options.reorder_window >= 0.0)) throw BagError("bag '" + path + "': reorder_window must be >= 0");
   d.window_ns = toNs(d.options.reorder_window);
-  detail::openBagForReading(d.bag, path);
-  try {
-    d.checkTopics();
-    std::vector<std::string> topics;
-    for (const auto& [topic, kind] : d.kinds) {
-      topics.push_back(topic);
-      d.stats.messages[topic] = 0;
-    }
-    d.view = std::make_unique<rosbag::View>(d.bag, rosbag::TopicQuery(topics));
-    d.it = d.view->begin();
-    if (topics.empty()) d.exhausted = true;
-  } catch (const BagError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw BagError("bag '" + path + "': cannot be indexed (corrupted?): " + e.what());
+  d.recording = openRecording(path);
+  d.checkTopics();
+  std::set<std::size_t> selected;
+  for (const auto& [index, plan] : d.plans) {
+    selected.insert(index);
+    d.stats.messages[d.recording->topics()[index].name] = 0;
   }
+  d.recording->selectTopics(selected);
+  if (selected.empty()) d.exhausted = true;
 }
 
 BagReader::~BagReader() = default;
@@ -269,11 +295,13 @@ std::string undecodableSummary(const BagReadStats& stats) {
 }
 
 bool BagReader::hasSensor(SensorMessage::Kind kind) const {
-  for (const auto& [topic, k] : impl_->kinds) {
-    if (k == kind) return true;
+  for (const auto& [index, plan] : impl_->plans) {
+    if (plan.sensor == kind) return true;
   }
   return false;
 }
+
+const RecordingReader& BagReader::recording() const { return *impl_->recording; }
 
 const PointCloudLayout* BagReader::lidarLayout() const { return impl_->clouds ? impl_->clouds->layout() : nullptr; }
 

@@ -13,10 +13,56 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "lion/io/bag_reader.h"
 #include "lion/io/pointcloud2.h"
 #include "lion/io/ros_convert.h"
+#include "lion/io/ros_msgs.h"
+
+namespace lion {
+namespace {
+
+/// A message already serialized (ROS 1 wire format), with its type's name, MD5 and
+/// definition: what rosbag needs to write a type whose C++ header LION does not have.
+struct SerializedRos1Message {
+  const Ros1TypeInfo* info = nullptr;
+  std::vector<std::uint8_t> bytes;
+};
+
+}  // namespace
+}  // namespace lion
+
+namespace ros {
+namespace message_traits {
+template <>
+struct IsMessage<lion::SerializedRos1Message> : TrueType {};
+template <>
+struct MD5Sum<lion::SerializedRos1Message> {
+  static const char* value(const lion::SerializedRos1Message& m) { return m.info->md5; }
+};
+template <>
+struct DataType<lion::SerializedRos1Message> {
+  static const char* value(const lion::SerializedRos1Message& m) { return m.info->type; }
+};
+template <>
+struct Definition<lion::SerializedRos1Message> {
+  static const char* value(const lion::SerializedRos1Message& m) { return m.info->definition; }
+};
+}  // namespace message_traits
+namespace serialization {
+template <>
+struct Serializer<lion::SerializedRos1Message> {
+  template <typename Stream>
+  inline static void write(Stream& stream, const lion::SerializedRos1Message& m) {
+    std::memcpy(stream.advance(static_cast<std::uint32_t>(m.bytes.size())), m.bytes.data(), m.bytes.size());
+  }
+  inline static std::uint32_t serializedLength(const lion::SerializedRos1Message& m) {
+    return static_cast<std::uint32_t>(m.bytes.size());
+  }
+};
+}  // namespace serialization
+}  // namespace ros
 
 namespace lion {
 namespace {
@@ -108,6 +154,18 @@ void BagWriter::writeVelodyneCloud(const std::string& topic, const LidarScan& sc
   impl_->write(topic, msg.header.stamp, msg);
 }
 
+void BagWriter::writeLivoxCloud(const std::string& topic, const LidarScan& scan, const std::string& frame_id) {
+  const ros::Time stamp = toRosTime(scan.stamp, topic);
+  RosHeader h;
+  h.sec = static_cast<std::int32_t>(stamp.sec);
+  h.nanosec = stamp.nsec;
+  h.frame_id = frame_id;
+  SerializedRos1Message msg;
+  msg.info = &livoxCustomMsgRos1Type();
+  msg.bytes = encodeLivoxCustomMsgRos1(livoxFromScan(scan, h));
+  impl_->write(topic, stamp, msg);
+}
+
 void BagWriter::writeWheelOdometry(const std::string& topic, const WheelSample& wheel, const std::string& frame_id,
                                    const std::string& child_frame_id) {
   nav_msgs::Odometry msg;
@@ -168,6 +226,8 @@ void BagWriter::writeStaticTransform(double t, const Pose& T_parent_child, const
   (*header)["latching"] = "1";
   impl_->write("/tf_static", tf.header.stamp, msg, header);
 }
+
+std::string BagWriter::path() const { return impl_->path; }
 
 void BagWriter::close() {
   if (!impl_->open) return;

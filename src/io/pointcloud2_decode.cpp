@@ -134,7 +134,11 @@ std::string guessVendor(const RawPointCloud& c) {
   auto has = [&](const char* n) { return findField(c, n) != nullptr; };
   if (has("t") && (has("reflectivity") || has("ambient") || has("range"))) return "ouster";
   if (has("offset_time") || (has("tag") && has("line"))) return "livox";
-  if (has("timestamp") && has("ring")) return "hesai";
+  if (has("timestamp") && has("ring")) {
+    // Both put absolute seconds in `timestamp`; rslidar_sdk's XYZIRT has the ring before
+    // the timestamp (ring @18, timestamp @24), Hesai's XYZIT after it (timestamp @24, ring @32).
+    return findField(c, "ring")->offset < findField(c, "timestamp")->offset ? "robosense" : "hesai";
+  }
   if (has("time") && has("ring")) return "velodyne";
   return "generic";
 }

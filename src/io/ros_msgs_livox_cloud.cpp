@@ -1,4 +1,6 @@
 // A Livox CustomMsg as a PointCloud2-like cloud, so the one PointCloud2 decoder reads it.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "lion/io/ros_msgs.h"
@@ -56,6 +58,53 @@ RawPointCloud rawCloudFromLivox(const LivoxCustomMsg& msg) {
     p += kPointStep;
   }
   return c;
+}
+
+LivoxCustomMsg livoxFromScan(const LidarScan& scan, const RosHeader& header) {
+  LivoxCustomMsg m;
+  m.header = header;
+  m.timebase = static_cast<std::uint64_t>(header.sec) * 1000000000ULL + header.nanosec;
+  m.points.reserve(scan.points.size());
+  for (const LidarPoint& p : scan.points) {
+    LivoxPoint q;
+    q.offset_time = static_cast<std::uint32_t>(std::llround(std::max(0.0, static_cast<double>(p.dt)) * 1e9));
+    q.x = p.p_L.x();
+    q.y = p.p_L.y();
+    q.z = p.p_L.z();
+    q.reflectivity = static_cast<std::uint8_t>(std::clamp(std::lround(p.intensity), 0L, 255L));
+    q.line = static_cast<std::uint8_t>(p.ring);
+    m.points.push_back(q);
+  }
+  m.point_num = static_cast<std::uint32_t>(m.points.size());
+  return m;
+}
+
+const Ros1TypeInfo& livoxCustomMsgRos1Type() {
+  // MD5 as genmsg computes it (equal to the one livox_ros_driver's generated header carries).
+  static const Ros1TypeInfo info{
+      "livox_ros_driver/CustomMsg", "e4d6829bdfe657cb6c21a746c86b21a6",
+      "# Livox publish pointcloud msg format.\n\n"
+      "Header header             # ROS standard message header\n"
+      "uint64 timebase           # The time of first point\n"
+      "uint32 point_num          # Total number of pointclouds\n"
+      "uint8  lidar_id           # Lidar device id number\n"
+      "uint8[3]  rsvd            # Reserved use\n"
+      "CustomPoint[] points      # Pointcloud data\n\n\n"
+      "================================================================================\n"
+      "MSG: std_msgs/Header\n"
+      "# Standard metadata for higher-level stamped data types.\n"
+      "uint32 seq\ntime stamp\nstring frame_id\n\n"
+      "================================================================================\n"
+      "MSG: livox_ros_driver/CustomPoint\n"
+      "# Livox costom pointcloud format.\n\n"
+      "uint32 offset_time      # offset time relative to the base time\n"
+      "float32 x               # X axis, unit:m\n"
+      "float32 y               # Y axis, unit:m\n"
+      "float32 z               # Z axis, unit:m\n"
+      "uint8 reflectivity      # reflectivity, 0~255\n"
+      "uint8 tag               # livox tag\n"
+      "uint8 line              # laser number in lidar\n"};
+  return info;
 }
 
 }  // namespace lion

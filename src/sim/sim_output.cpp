@@ -9,11 +9,25 @@
 #include <stdexcept>
 
 #include "lion/io/bag_writer.h"
+#include "lion/io/ros2_bag_writer.h"
 #include "lion/io/tum.h"
 
 namespace lion::sim {
 
-LionConfig calibrationConfig(const Simulator& sim) {
+SimOutputNames defaultOutputNames(const Scenario& scenario, SimBagFormat format) {
+  SimOutputNames n;
+  n.format = format;
+  if (scenario.lidar.model == "livox-mid360") {
+    n.lidar_topic = "/livox/lidar";
+    n.imu_topic = "/livox/imu";
+    n.lidar = "livox_frame";
+    n.imu = "livox_imu";
+    n.livox_custom_msg = true;
+  }
+  return n;
+}
+
+LionConfig calibrationConfig(const Simulator& sim, const SimOutputNames& names) {
   const Scenario& sc = sim.scenario();
   LionConfig c;
   const auto pos = [](double x) { return std::max(x, 1e-9); };  // the config wants positive densities
@@ -36,11 +50,41 @@ LionConfig calibrationConfig(const Simulator& sim) {
   c.wheel.speed_noise = pos(sc.wheel.noiseless ? 0.0 : sc.wheel.speed_noise);
   c.wheel.yaw_rate_noise = pos(sc.wheel.noiseless ? 0.0 : sc.wheel.yaw_rate_noise);
   c.extrinsics.T_B_L = PoseConfig::fromPose(sim.T_B_L());
+  c.imu.topic = names.imu_topic;
+  c.lidar.topic = names.lidar_topic;
+  c.wheel.topic = names.wheel_topic;
+  if (names.livox_custom_msg) c.lidar.time_field = LidarTimeField::kAuto;  // offset_time
   validateConfig(c);
   return c;
 }
 
+const char* toString(SimBagFormat f) {
+  switch (f) {
+    case SimBagFormat::kRos1: return "ros1";
+    case SimBagFormat::kMcap: return "mcap";
+    case SimBagFormat::kSqlite3: return "sqlite3";
+  }
+  return "ros1";
+}
+
+SimBagFormat parseSimBagFormat(const std::string& name) {
+  if (name == "ros1") return SimBagFormat::kRos1;
+  if (name == "mcap") return SimBagFormat::kMcap;
+  if (name == "sqlite3") return SimBagFormat::kSqlite3;
+  throw std::invalid_argument("unknown bag format '" + name + "' (ros1 | mcap | sqlite3)");
+}
+
 namespace {
+
+std::unique_ptr<SensorBagWriter> makeBagWriter(SimBagFormat format, const std::string& path) {
+  switch (format) {
+    case SimBagFormat::kRos1: return std::make_unique<BagWriter>(path);
+    case SimBagFormat::kMcap: return std::make_unique<Ros2BagWriter>(path, Rosbag2Storage::kMcap);
+    case SimBagFormat::kSqlite3: return std::make_unique<Ros2BagWriter>(path, Rosbag2Storage::kSqlite3);
+  }
+  return std::make_unique<BagWriter>(path);
+}
+
 std::string header(const Simulator& sim) {
   char buf[512];
   const Vec3 ba = sim.initialAccelBias(), bg = sim.initialGyroBias();
@@ -61,7 +105,8 @@ SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, cons
   if (ec) throw std::runtime_error("cannot create output directory '" + out_dir + "': " + ec.message());
   SimOutputResult res;
   const fs::path dir(out_dir);
-  res.bag_path = (dir / (sim.scenario().name + ".bag")).string();
+  res.bag_path = (dir / (sim.scenario().name + (frames.format == SimBagFormat::kRos1 ? ".bag" : ""))).string();
+  if (frames.format != SimBagFormat::kRos1) fs::remove_all(res.bag_path, ec);  // a rosbag2 directory is made anew
   res.tum_path = (dir / "groundtruth.tum").string();
   res.calibration_path = (dir / "calibration.yaml").string();
   res.svg_path = (dir / "world.svg").string();
@@ -69,7 +114,7 @@ SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, cons
   {
     std::ofstream cal(res.calibration_path);
     if (!cal) throw std::runtime_error("cannot write '" + res.calibration_path + "'");
-    cal << header(sim) << dumpConfig(calibrationConfig(sim));
+    cal << header(sim) << dumpConfig(calibrationConfig(sim, frames));
   }
   {
     std::ofstream svg(res.svg_path);
@@ -80,7 +125,8 @@ SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, cons
   std::ofstream tum(res.tum_path);
   if (!tum) throw std::runtime_error("cannot write '" + res.tum_path + "'");
   tum << "# ground truth: IMU body B in the odometry frame W (t tx ty tz qx qy qz qw)\n";
-  BagWriter bag(res.bag_path);
+  const std::unique_ptr<SensorBagWriter> writer = makeBagWriter(frames.format, res.bag_path);
+  SensorBagWriter& bag = *writer;
   bag.writeStaticTransform(sim.startTime(), sim.T_B_L(), frames.imu, frames.lidar);
   SimMessage msg;
   Vec3 last_p = Vec3::Zero();
@@ -107,7 +153,11 @@ SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, cons
         break;
       }
       case SimMessage::Kind::kLidar:
-        bag.writeVelodyneCloud(frames.lidar_topic, msg.lidar, frames.lidar);
+        if (frames.livox_custom_msg) {
+          bag.writeLivoxCloud(frames.lidar_topic, msg.lidar, frames.lidar);
+        } else {
+          bag.writeVelodyneCloud(frames.lidar_topic, msg.lidar, frames.lidar);
+        }
         break;
     }
     if (msg.t >= next_log) {

@@ -151,6 +151,36 @@ TEST(PointCloud2, HesaiAbsoluteSeconds) {
   EXPECT_EQ(s.points[9].ring, 22);
 }
 
+// Robosense (rslidar_sdk XYZIRT): x y z f32 + pad, intensity u8 @16, ring u16 @18, timestamp
+// f64 absolute s @24; point_step 32.
+TEST(PointCloud2, RobosenseAbsoluteSeconds) {
+  const std::vector<CloudField> f = {{"x", 0, 7, 1},         {"y", 4, 7, 1},        {"z", 8, 7, 1},
+                                     {"intensity", 16, 2, 1}, {"ring", 18, 4, 1}, {"timestamp", 24, 8, 1}};
+  const double stamp = 1690000000.5;
+  std::vector<Values> pts;
+  for (int i = 0; i < 12; ++i) {
+    Values v = xyz(2.0, -1.0 - i, 0.5);
+    v["intensity"] = 10 * i;
+    v["ring"] = i % 16;
+    v["timestamp"] = stamp + 0.1 * i / 12.0;
+    pts.push_back(v);
+  }
+  const RawPointCloud c = build(f, 32, pts, 1, false, 0, stamp);
+  const PointCloudDecodeOptions opt;
+  const PointCloudLayout layout = detectLayout(c, opt);
+  EXPECT_EQ(layout.vendor, "robosense");
+  EXPECT_EQ(layout.time_field, "timestamp");
+  EXPECT_EQ(layout.time_unit, PointTimeUnit::kSecondsAbsolute);
+  const LidarScan s = decodePointCloud(c, layout, opt);
+  ASSERT_EQ(s.points.size(), 12u);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_NEAR(s.points[i].dt, 0.1 * i / 12.0, 1e-6);
+    EXPECT_EQ(s.points[i].ring, i % 16);
+    EXPECT_EQ(s.points[i].intensity, 10.0f * i);
+    EXPECT_EQ(s.points[i].p_L.y(), -1.0f - i);
+  }
+}
+
 // Livox (livox_ros_driver2 PointCloud2): x y z intensity f32, tag u8 @16, line u8 @17,
 // timestamp f64 absolute ns @18; point_step 26.
 TEST(PointCloud2, LivoxAbsoluteNanoseconds) {

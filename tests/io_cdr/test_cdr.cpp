@@ -10,6 +10,10 @@
 namespace lion {
 namespace {
 
+/// A reader on bytes that outlive the full expression it is used in (CdrReader refuses a
+/// temporary vector: it keeps a pointer into it).
+CdrReader readerOf(const std::vector<std::uint8_t>& b) { return CdrReader(b); }
+
 using cdr_test::Bytes;
 
 template <class F>
@@ -100,18 +104,18 @@ TEST(CdrWriter, SignedAndFloatValuesRoundTrip) {
 }
 
 TEST(CdrReader, RejectsEncapsulationsOtherThanPlainCdrNamingThem) {
-  EXPECT_NE(errorOf([] { CdrReader(Bytes{0x00, 0x01, 0x00}); }).find("shorter than the 4-byte"), std::string::npos);
-  EXPECT_NE(errorOf([] { CdrReader(Bytes{}); }).find("0 bytes"), std::string::npos);
-  const std::string pl = errorOf([] { CdrReader(Bytes{0x00, 0x03, 0x00, 0x00}); });
+  EXPECT_NE(errorOf([] { readerOf(Bytes{0x00, 0x01, 0x00}); }).find("shorter than the 4-byte"), std::string::npos);
+  EXPECT_NE(errorOf([] { readerOf(Bytes{}); }).find("0 bytes"), std::string::npos);
+  const std::string pl = errorOf([] { readerOf(Bytes{0x00, 0x03, 0x00, 0x00}); });
   EXPECT_NE(pl.find("0x0003"), std::string::npos) << pl;
   EXPECT_NE(pl.find("PL_CDR_LE"), std::string::npos) << pl;
-  const std::string x2 = errorOf([] { CdrReader(Bytes{0x00, 0x07, 0x00, 0x00}); });
+  const std::string x2 = errorOf([] { readerOf(Bytes{0x00, 0x07, 0x00, 0x00}); });
   EXPECT_NE(x2.find("0x0007"), std::string::npos) << x2;
   EXPECT_NE(x2.find("XCDR2"), std::string::npos) << x2;
-  EXPECT_NE(errorOf([] { CdrReader(Bytes{0x00, 0x0b, 0x00, 0x00}); }).find("PL_CDR2_LE"), std::string::npos);
-  EXPECT_NE(errorOf([] { CdrReader(Bytes{0x12, 0x34, 0x00, 0x00}); }).find("0x1234"), std::string::npos);
-  EXPECT_EQ(errorOf([] { CdrReader(Bytes{0x00, 0x00, 0x00, 0x00}); }), "");
-  EXPECT_EQ(errorOf([] { CdrReader(Bytes{0x00, 0x01, 0x00, 0x03}); }), "");  // option bytes ignored
+  EXPECT_NE(errorOf([] { readerOf(Bytes{0x00, 0x0b, 0x00, 0x00}); }).find("PL_CDR2_LE"), std::string::npos);
+  EXPECT_NE(errorOf([] { readerOf(Bytes{0x12, 0x34, 0x00, 0x00}); }).find("0x1234"), std::string::npos);
+  EXPECT_EQ(errorOf([] { readerOf(Bytes{0x00, 0x00, 0x00, 0x00}); }), "");
+  EXPECT_EQ(errorOf([] { readerOf(Bytes{0x00, 0x01, 0x00, 0x03}); }), "");  // option bytes ignored
 }
 
 TEST(CdrWriter, StringIsLengthWithNulThenTheBytesThenNul) {
@@ -164,9 +168,9 @@ TEST(CdrReader, SequenceLengthsThatCannotFitTheBytesLeftAreRejected) {
 }
 
 TEST(CdrReader, BoolOtherThanZeroOrOneIsRejected) {
-  EXPECT_TRUE(CdrReader(Bytes{0, 1, 0, 0, 1}).boolean());
-  EXPECT_FALSE(CdrReader(Bytes{0, 1, 0, 0, 0}).boolean());
-  EXPECT_NE(errorOf([] { CdrReader(Bytes{0, 1, 0, 0, 2}).boolean(); }).find("not 0 or 1"), std::string::npos);
+  EXPECT_TRUE(readerOf(Bytes{0, 1, 0, 0, 1}).boolean());
+  EXPECT_FALSE(readerOf(Bytes{0, 1, 0, 0, 0}).boolean());
+  EXPECT_NE(errorOf([] { readerOf(Bytes{0, 1, 0, 0, 2}).boolean(); }).find("not 0 or 1"), std::string::npos);
 }
 
 TEST(CdrReader, AlignmentPaddingBeyondTheEndIsTruncation) {

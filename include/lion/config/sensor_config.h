@@ -121,6 +121,7 @@ struct WheelConfig : cfg::Section {
 /// The lidar-IMU extrinsic and its optional online estimation in the smoother.
 struct ExtrinsicsConfig : cfg::Section {
   PoseConfig T_B_L;
+  bool from_tf = true;
   bool estimate_online = false;
   double prior_sigma_translation = 0.2;
   double prior_sigma_rotation = 0.0873;
@@ -129,6 +130,9 @@ struct ExtrinsicsConfig : cfg::Section {
   template <class V>
   void visit(V& v) {
     v("T_B_L", T_B_L, cfg::any(), "maps lidar points into the IMU body frame B");
+    v("from_tf", from_tf, cfg::any(),
+      "take T_B_L from the recording's /tf_static (IMU and lidar frame_id) when the config file does not set "
+      "T_B_L; a clash between the two is a warning at the start");
     v("estimate_online", estimate_online, cfg::any(),
       "estimate T_B_L in the smoother with a prior at T_B_L (off: T_B_L is held fixed); for calibration runs");
     v("prior_sigma_translation", prior_sigma_translation, cfg::positive(), "prior std of the online extrinsic's translation [m]");

@@ -1,7 +1,10 @@
 #pragma once
-/// ROS1 bag input through librosbag_storage: a strictly time-ordered stream of IMU
-/// (sensor_msgs/Imu), lidar (sensor_msgs/PointCloud2) and wheel (nav_msgs/Odometry, twist)
-/// messages. Time order is by header stamp (falling back to record time when a stamp is 0).
+/// Sensor input from a recording of any format lion/io/recording.h opens (ROS 1 bag, MCAP,
+/// sqlite3, rosbag2 directory): a strictly time-ordered stream of IMU (sensor_msgs/Imu),
+/// lidar (sensor_msgs/PointCloud2, livox_ros_driver(2)/CustomMsg) and wheel
+/// (nav_msgs/Odometry, geometry_msgs/TwistStamped, geometry_msgs/TwistWithCovarianceStamped:
+/// twist.linear.x and twist.angular.z) messages, ROS 1 or CDR serialized. Time order is by
+/// header stamp (falling back to record time when a stamp is 0).
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -12,6 +15,7 @@
 #include "lion/core/sensor_message.h"
 #include "lion/core/types.h"
 #include "lion/io/pointcloud2.h"
+#include "lion/io/recording.h"
 
 namespace lion {
 
@@ -61,7 +65,8 @@ std::string undecodableSummary(const BagReadStats& stats);
 /// The bag as a MessageSource (lion/core/sensor_message.h).
 class BagReader : public MessageSource {
  public:
-  /// Opens the bag; throws BagError (missing file, corrupt bag, wrong type on a topic).
+  /// Opens the recording (format from its content); throws BagError (missing file, corrupt
+  /// container, wrong type on a topic, a topic serialized in a format other than ros1 / cdr).
   BagReader(const std::string& path, BagReaderOptions options);
   ~BagReader() override;
   BagReader(const BagReader&) = delete;
@@ -78,6 +83,8 @@ class BagReader : public MessageSource {
   bool hasSensor(SensorMessage::Kind kind) const;
   /// The layout detected on the lidar topic (after the first cloud has been decoded).
   const PointCloudLayout* lidarLayout() const;
+  /// The container being read (format, topics, warnings such as a truncated file's cut).
+  const RecordingReader& recording() const;
 
  private:
   struct Impl;
@@ -87,8 +94,12 @@ class BagReader : public MessageSource {
 /// What `lion info` shows about one topic of a bag.
 struct BagTopicSummary {
   std::string topic;
-  std::string type;
-  std::size_t count = 0;
+  std::string type;                          ///< as recorded (ROS 1 or ROS 2 spelling)
+  std::string encoding;                      ///< serialization format: "ros1", "cdr", ...
+  bool decodable = true;                     ///< the encoding is one LION decodes (ros1, cdr)
+  std::size_t count = 0;                     ///< messages read
+  std::uint64_t indexed_count = 0;           ///< as the container's index / metadata states
+  bool indexed_count_known = false;
   double first_time = 0.0, last_time = 0.0;  ///< record times [s]
   double duration = 0.0;                     ///< last - first record time [s]
   double rate_record = 0.0;   ///< 1 / median record-time period [Hz], as `rosbag info --freq`; 0 if < 2 msgs
@@ -103,13 +114,17 @@ struct BagTopicSummary {
 
 struct BagSummary {
   std::string path;
+  std::string format;                        ///< the container, RecordingReader::describe()
+  std::vector<std::string> warnings;         ///< notes that lose no message (RecordingReader::warnings)
+  std::vector<std::string> damage;           ///< where messages were lost, e.g. a truncated MCAP's cut
   double start = 0.0, end = 0.0, duration = 0.0;  ///< record times [s]
   std::size_t messages = 0;
   std::vector<BagTopicSummary> topics;       ///< sorted by topic name
 };
 
-/// Reads a whole bag (every message, to get header stamps). Throws BagError naming the
-/// file for a missing, truncated or corrupted bag.
+/// Reads a whole recording (every message, to get header stamps). Throws BagError naming
+/// the file for a missing or corrupted recording (a cut MCAP is read up to the cut and
+/// named in `damage`).
 BagSummary summarizeBag(const std::string& path, const PointCloudDecodeOptions& cloud_options = {});
 
 }  // namespace lion

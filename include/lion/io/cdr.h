@@ -26,6 +26,8 @@ class CdrReader {
   /// encapsulation other than CDR_BE / CDR_LE (e.g. PL_CDR, XCDR2), naming it.
   CdrReader(const std::uint8_t* data, std::size_t size);
   explicit CdrReader(const std::vector<std::uint8_t>& bytes) : CdrReader(bytes.data(), bytes.size()) {}
+  /// The reader keeps a pointer into the bytes: a temporary would dangle.
+  explicit CdrReader(std::vector<std::uint8_t>&&) = delete;
 
   bool bigEndian() const { return big_endian_; }
   std::uint8_t u8();

@@ -1,6 +1,6 @@
 #pragma once
 /// sensor_msgs/PointCloud2 decoding from the message's field table, whatever the layout:
-/// Velodyne (time float32 s relative), Ouster (t uint32 ns relative), Hesai (timestamp
+/// Velodyne (time float32 s relative), Ouster (t uint32 ns relative), Hesai and Robosense (timestamp
 /// float64 absolute s), Livox (timestamp / offset_time), and clouds with no per-point time.
 /// Handles point_step padding, organized clouds, is_dense=false and big-endian data.
 #include <cstddef>
@@ -42,7 +42,7 @@ struct CloudField {
 
 /// What the decoder found in a cloud's field table: which field feeds which value.
 struct PointCloudLayout {
-  std::string vendor;            ///< "velodyne", "ouster", "hesai", "livox", "generic"
+  std::string vendor;            ///< "velodyne", "ouster", "hesai", "robosense", "livox", "generic"
   std::string time_field;        ///< "" when the cloud has no per-point time
   PointTimeUnit time_unit = PointTimeUnit::kNone;
   bool has_intensity = false;
@@ -81,7 +81,7 @@ struct RawPointCloud {
 /// or a chosen time field does not exist). The time field comes from a fixed table of
 /// known (name, datatype) pairs, tried in this order:
 ///   time float32/float64 -> s relative (Velodyne)     t uint32 -> ns relative (Ouster)
-///   offset_time uint32   -> ns relative (Livox)       timestamp float64 -> absolute (Hesai,
+///   offset_time uint32   -> ns relative (Livox)       timestamp float64 -> absolute (Hesai, Robosense,
 ///   Livox): seconds, or nanoseconds when the values are ~1e9 x the header stamp.
 /// options.time_field forces a field ("none": ignore time fields). The choice is logged
 /// (info; a warning when times will be derived from azimuth or are absent): call this once

@@ -52,8 +52,12 @@ class RecordingReader {
   virtual void selectTopics(const std::set<std::size_t>& topics) = 0;
   /// The next message; false at the end.
   virtual bool next(RecordedMessage& out) = 0;
-  /// Problems met that did not stop the reading (a truncated MCAP's cut, a file listed twice).
+  /// Notes on the reading that lose no message (a file opened immutable, an index that
+  /// disagrees with the messages).
   virtual std::vector<std::string> warnings() const { return {}; }
+  /// Where the recording is damaged and messages were lost (a truncated MCAP: its cut,
+  /// after every complete message before it was read); empty when intact.
+  virtual std::vector<std::string> damage() const { return {}; }
 };
 
 /// Format of what is at `path` (a file or a directory), from its content. Throws BagError
@@ -62,6 +66,10 @@ RecordingFormat detectRecordingFormat(const std::string& path);
 
 /// Opens `path` as the detected format. Throws BagError.
 std::unique_ptr<RecordingReader> openRecording(const std::string& path);
+
+/// Nanoseconds -> seconds as ROS's Time::toSec() (sec + 1e-9 nsec, without the rounding of
+/// a double holding 1e18 ns).
+double nsToSeconds(std::int64_t ns);
 
 /// "sensor_msgs/msg/Imu" -> "sensor_msgs/Imu": the ROS 1 spelling of a type name, to
 /// compare types across ROS 1 and ROS 2.

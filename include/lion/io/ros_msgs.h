@@ -126,6 +126,19 @@ std::vector<std::uint8_t> encodeLivoxCustomMsgRos1(const LivoxCustomMsg& msg, st
 /// so the one PointCloud2 decoder handles it.
 RawPointCloud rawCloudFromLivox(const LivoxCustomMsg& msg);
 
+/// A scan as a Livox CustomMsg (what the simulated Mid-360 writes): timebase = the header
+/// stamp [ns], offset_time = dt rounded to ns (negative dt clamped to 0), reflectivity =
+/// intensity clamped to 0..255, line = ring.
+LivoxCustomMsg livoxFromScan(const LidarScan& scan, const RosHeader& header);
+
+/// The ROS 1 type name, MD5 sum and message definition of livox_ros_driver/CustomMsg.
+struct Ros1TypeInfo {
+  const char* type;
+  const char* md5;
+  const char* definition;
+};
+const Ros1TypeInfo& livoxCustomMsgRos1Type();
+
 /// Message definitions as rosbag2 stores them (MCAP schema encoding "ros2msg": the type's
 /// .msg text, then each dependency after a line of 80 '=' and "MSG: pkg/msg/Type"), for
 /// the types above ("sensor_msgs/msg/Imu", ..., "livox_ros_driver2/msg/CustomMsg").

@@ -1,6 +1,8 @@
 #pragma once
 /// Writes a simulation run to a directory (what `lion simulate` produces):
-///   <name>.bag         /velodyne_points (PointCloud2, Velodyne layout: x y z intensity ring time),
+///   <name>.bag         (format ros1) or <name>/ (formats mcap, sqlite3: a rosbag2 directory,
+///                      metadata.yaml and <name>_0.mcap / <name>_0.db3, CDR, ROS 2 type names):
+///                      /velodyne_points (PointCloud2, Velodyne layout: x y z intensity ring time),
 ///                      /imu/data (sensor_msgs/Imu), /wheel/odom (nav_msgs/Odometry twist),
 ///                      /ground_truth (geometry_msgs/PoseStamped, IMU body in W),
 ///                      /tf_static (imu_link -> velodyne, the true T_B_L);
@@ -17,8 +19,15 @@
 
 namespace lion::sim {
 
-/// Topic and frame names of the bag.
+/// Container of the simulated recording: every format holds the same messages.
+enum class SimBagFormat { kRos1, kMcap, kSqlite3 };
+const char* toString(SimBagFormat f);
+/// "ros1" | "mcap" | "sqlite3"; throws std::invalid_argument naming the choices.
+SimBagFormat parseSimBagFormat(const std::string& name);
+
+/// Topic and frame names of the bag, and its format.
 struct SimOutputNames {
+  SimBagFormat format = SimBagFormat::kRos1;
   std::string imu_topic = "/imu/data";
   std::string lidar_topic = "/velodyne_points";
   std::string wheel_topic = "/wheel/odom";
@@ -28,7 +37,15 @@ struct SimOutputNames {
   std::string lidar = "velodyne";     ///< L
   std::string odom = "odom";          ///< wheel odometry parent
   std::string base = "base_link";     ///< wheel odometry child (aligned with B)
+  /// Lidar scans as Livox CustomMsg (livox_ros_driver/CustomMsg in ROS 1,
+  /// livox_ros_driver2/msg/CustomMsg in ROS 2) instead of a Velodyne-layout PointCloud2.
+  bool livox_custom_msg = false;
 };
+
+/// The names a scenario's sensors are recorded under: the defaults above, or for the
+/// livox-mid360 lidar those of livox_ros_driver2 (/livox/lidar as CustomMsg, /livox/imu,
+/// frame livox_frame), in the given format.
+SimOutputNames defaultOutputNames(const Scenario& scenario, SimBagFormat format = SimBagFormat::kRos1);
 
 struct SimOutputResult {
   std::string bag_path, tum_path, calibration_path, svg_path;
@@ -38,8 +55,9 @@ struct SimOutputResult {
   bool stopped = false;               ///< ended early by stop_requested (the bag is still closed whole)
 };
 
-/// The lion config matching the simulated sensors (truth of T_B_L and the IMU noise).
-LionConfig calibrationConfig(const Simulator& sim);
+/// The lion config matching the simulated sensors (truth of T_B_L and the IMU noise), with
+/// the topics of `names`.
+LionConfig calibrationConfig(const Simulator& sim, const SimOutputNames& names = {});
 
 /// Runs the simulator to the end and writes the files into out_dir (created if needed).
 /// `stop_requested` (e.g. a signal's flag) is polled after each message: when it returns
