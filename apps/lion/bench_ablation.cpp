@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "child_jobs.h"
+#include "progress.h"
 #include "lion/eval/evaluate.h"
 #include "lion/io/tum.h"
 #include "lion/sim/realism.h"
@@ -133,14 +134,21 @@ bool runAblation(const AblationOptions& o) {
   pool.child = [&](std::size_t i) {
     return childMain(o, rows[jobs[i].row], jobs[i].method, jobs[i].dir, jobs[i].method == o.methods.front());
   };
+  ProgressLine progress("bench ablation", ProgressLine::Unit::kCells, static_cast<double>(jobs.size()),
+                        ProgressLine::wanted(o.quiet));
+  std::size_t finished = 0;
   pool.done = [&](std::size_t i, bool ok, long) {
+    progress.eraseActive();
     cells[{jobs[i].row, jobs[i].method}].ok = ok;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::printf("  [%6.0f s] %-28s %-13s %s\n", elapsed, rows[jobs[i].row].name.c_str(), jobs[i].method.c_str(),
                 ok ? "done" : ("FAILED: see " + jobs[i].dir + "/log.txt").c_str());
     std::fflush(stdout);
+    progress.update(static_cast<double>(++finished), true);
   };
+  progress.update(0.0, true);
   runChildJobs(pool);
+  progress.finish();
   bool all_ok = true;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (const auto& m : o.methods) {

@@ -20,6 +20,7 @@ struct AblationOptions {
   std::vector<std::string> methods = {"wio", "scan-to-scan"};
   std::vector<std::string> sources;  ///< rows to run (empty: every source); ideal and field always
   std::string config_overlay;   ///< YAML read over each run's calibration config ("" = none)
+  bool quiet = false;           ///< no progress line, no info logs
 };
 
 /// Runs every row and method, prints and writes the table; false when a run failed.

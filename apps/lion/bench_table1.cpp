@@ -17,6 +17,7 @@
 #include "lion/io/tum.h"
 #include "lion/sim/scenario.h"
 #include "child_jobs.h"
+#include "progress.h"
 #include "sim_method_run.h"
 
 namespace lion::cli {
@@ -129,7 +130,11 @@ Cells runJobs(const std::vector<RunSpec>& specs, const std::vector<Job>& jobs, c
     const Job& j = jobs[i];
     return childMain(specs[j.run], j.method, o, j.dir, j.method == o.methods.front());
   };
+  ProgressLine progress("bench table1", ProgressLine::Unit::kCells, static_cast<double>(jobs.size()),
+                        ProgressLine::wanted(o.quiet));
+  std::size_t finished = 0;
   pool.done = [&](std::size_t i, bool ok, long peak_rss_kb) {
+    progress.eraseActive();
     const Job& j = jobs[i];
     Cell& c = cells[{j.run, j.method}];
     c.child_peak_rss_kb = peak_rss_kb;
@@ -143,8 +148,11 @@ Cells runJobs(const std::vector<RunSpec>& specs, const std::vector<Job>& jobs, c
                   j.method.c_str(), j.dir.c_str());
     }
     std::fflush(stdout);
+    progress.update(static_cast<double>(++finished), true);
   };
+  progress.update(0.0, true);
   runChildJobs(pool);
+  progress.finish();
   return cells;
 }
 

@@ -18,6 +18,7 @@ struct Table1Options {
   std::vector<std::string> methods = {"wio", "scan-to-scan", "lion"};
   std::string config_overlay;   ///< YAML read over each run's calibration config ("" = none)
   std::string realism;          ///< realism profile over the scenario files' ("" = theirs)
+  bool quiet = false;           ///< no progress line, no info logs
 };
 
 /// Runs everything and prints the table, the cost per run and each run's methods ordered by

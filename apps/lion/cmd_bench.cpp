@@ -13,6 +13,7 @@
 #include "command.h"
 #include "lion/pipeline/pipeline.h"
 #include "lion/sim/scenario.h"
+#include "progress.h"
 #include "sim_method_run.h"
 
 namespace {
@@ -25,6 +26,7 @@ struct PipelineOptions {
   std::uint64_t seed = 1;
   std::string out;
   std::string config_overlay;
+  bool quiet = false;
 };
 
 void runPipeline(const PipelineOptions& o) {
@@ -37,7 +39,16 @@ void runPipeline(const PipelineOptions& o) {
   mo.out_dir = o.out.empty() ? "bench-out/" + scenario.name + "-" + o.method : o.out;
   mo.config_overlay = o.config_overlay;
   mo.rss_sample_period = o.duration > 600.0 ? 100.0 : 10.0;
+  lion::cli::ProgressLine progress("bench pipeline", lion::cli::ProgressLine::Unit::kDataSeconds, 0.0,
+                                   lion::cli::ProgressLine::wanted(o.quiet));
+  if (progress.enabled()) {
+    mo.on_progress = [&progress](double done, double total) {
+      progress.setTotal(total);
+      progress.update(done);
+    };
+  }
   const lion::cli::MethodRunStats s = lion::cli::runMethodOnSimulation(scenario, mo);
+  progress.finish();
 
   std::printf("lion bench pipeline: %s on '%s', %.0f s of data (%.0f m), %d thread(s)\n", o.method.c_str(),
               scenario.name.c_str(), s.data_seconds, s.path_length, o.threads);
@@ -76,7 +87,11 @@ lion::cli::CommandRegistrar reg(60, [](CLI::App& app) {
   pipe->add_option("--out", p->out, "output directory (default bench-out/<scenario>-<method>)");
   pipe->add_option("--config", p->config_overlay, "YAML read over the scenario's calibration config")
       ->check(CLI::ExistingFile);
-  pipe->callback([p] { runPipeline(*p); });
+  lion::cli::addQuietFlag(pipe, p->quiet);
+  pipe->callback([p] {
+    lion::cli::applyQuiet(p->quiet);
+    runPipeline(*p);
+  });
 
   auto t = std::make_shared<lion::cli::Table1Options>();
   t->jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
@@ -92,7 +107,9 @@ lion::cli::CommandRegistrar reg(60, [](CLI::App& app) {
       ->check(CLI::ExistingFile);
   table->add_option("--realism", t->realism, "realism profile of the simulated runs (default: the scenario files')")
       ->check(CLI::IsMember({"ideal", "field"}));
+  lion::cli::addQuietFlag(table, t->quiet);
   table->callback([t] {
+    lion::cli::applyQuiet(t->quiet);
     if (!lion::cli::runTable1(*t)) throw lion::cli::CommandFailure("some runs failed (see the logs above)");
   });
 
@@ -111,7 +128,9 @@ lion::cli::CommandRegistrar reg(60, [](CLI::App& app) {
   abl->add_option("--sources", a->sources, "the sources to run alone (default: all)");
   abl->add_option("--config", a->config_overlay, "YAML read over every run's calibration config")
       ->check(CLI::ExistingFile);
+  lion::cli::addQuietFlag(abl, a->quiet);
   abl->callback([a] {
+    lion::cli::applyQuiet(a->quiet);
     if (!lion::cli::runAblation(*a)) throw lion::cli::CommandFailure("some runs failed (see the logs above)");
   });
 });

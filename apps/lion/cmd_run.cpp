@@ -20,6 +20,7 @@
 #include "lion/lidar/voxel_map_accumulator.h"
 #include "lion/pipeline/factory.h"
 #include "lion/pipeline/feed.h"
+#include "progress.h"
 #include "run_directory.h"
 #include "run_writer.h"
 
@@ -34,6 +35,7 @@ struct RunOptions {
   double max_duration = 0.0;
   std::string map_file;
   double map_voxel = 0.2;
+  bool quiet = false;
 };
 
 /// Writes the run's map (.ply: binary PLY, else binary PCD), x y z of the voxel centroids.
@@ -206,7 +208,15 @@ void resolveExtrinsic(const RunOptions& o, lion::LionConfig& config) {
   }
 }
 
+/// The progress line's total: the recording's record-time span (0: unknown), cut at --duration.
+double progressTotal(const lion::RecordingReader& recording, double max_duration) {
+  const double span = recording.span().seconds();
+  if (max_duration > 0.0) return span > 0.0 ? std::min(span, max_duration) : max_duration;
+  return span;
+}
+
 void run(const RunOptions& o) {
+  lion::cli::applyQuiet(o.quiet);
   lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   const lion::PipelineMethod method = lion::parsePipelineMethod(o.method);
   resolveExtrinsic(o, config);
@@ -230,16 +240,17 @@ void run(const RunOptions& o) {
   lion::FeedOptions fo;
   fo.max_duration = o.max_duration;
   fo.stop_requested = [] { return lion::cli::Interrupt::requested(); };
-  const bool progress = lion::cli::stdoutIsTerminal();
-  if (progress) {
-    fo.on_scan = [](const lion::FeedResult& r) {
-      if (r.lidar.messages % 10 != 0) return;
-      std::printf("\r  %8.1f s of data, %zu scans", r.all.span(), r.lidar.messages);
-      std::fflush(stdout);
+  lion::cli::ProgressLine progress("run", lion::cli::ProgressLine::Unit::kDataSeconds,
+                                   progressTotal(reader.recording(), o.max_duration),
+                                   lion::cli::ProgressLine::wanted(o.quiet));
+  if (progress.enabled()) {
+    fo.on_message = [&progress, t0 = std::optional<double>(), n = std::size_t{0}](const lion::SensorMessage& m) mutable {
+      if (!t0) t0 = m.t;
+      if (++n % 16 == 0) progress.update(m.t - *t0);
     };
   }
   const lion::FeedResult fed = lion::feed(reader, *pipeline, fo);
-  if (progress) std::printf("\r%60s\r", "");
+  progress.finish();
   writer.close();
   if (map) writeMap(o.map_file, *map);
 
@@ -299,6 +310,7 @@ lion::cli::CommandRegistrar reg(40, [](CLI::App& app) {
   sub->add_option("--map-voxel", o->map_voxel, "voxel size of the --map file [m]")
       ->capture_default_str()
       ->check(lion::cli::finiteRange(0.01, 100.0));
+  lion::cli::addQuietFlag(sub, o->quiet);
   sub->callback([o] { run(*o); });
 });
 

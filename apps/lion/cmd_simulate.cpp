@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 
 #include "cli_checks.h"
@@ -13,6 +14,7 @@
 #include "lion/sim/scenario.h"
 #include "lion/sim/sim_output.h"
 #include "lion/sim/simulator.h"
+#include "progress.h"
 
 namespace {
 struct SimulateOptions {
@@ -22,17 +24,28 @@ struct SimulateOptions {
   std::uint64_t seed = 1;
   std::string realism;  ///< empty: the scenario's
   std::string format = "ros1";
+  bool quiet = false;
 };
+
+/// "arch-coal-mine, calibration, ..." (the names lion::sim::findScenario finds).
+std::string scenarioList() {
+  std::string list;
+  for (const std::string& n : lion::sim::scenarioNames()) list += (list.empty() ? "" : ", ") + n;
+  return list.empty() ? "(none found)" : list;
+}
 
 lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
   auto opts = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Simulate a scenario into a ROS bag, ground truth and calibration");
   sub->add_option("--scenario", opts->scenario,
-                  "Scenario name (looked up in $LION_SCENARIO_DIR, <lion>/../../config/scenarios, ./config/scenarios) "
-                  "or a YAML file")
+                  "Scenario name: " + scenarioList() +
+                      " (NAME.yaml looked up in $LION_SCENARIO_DIR, <lion>/../../config/scenarios, "
+                      "./config/scenarios), or a YAML file")
       ->required();
   sub->add_option("--out", opts->out_dir, "Output directory")->required();
-  sub->add_option("--duration", opts->duration, "Simulated seconds (default: the scenario's)")->check(lion::cli::finitePositive());
+  sub->add_option("--duration", opts->duration, "Simulated seconds (default: the scenario's)")
+      ->default_str("")
+      ->check(lion::cli::finitePositive());
   sub->add_option("--seed", opts->seed, "Random seed (world, route, sensor noise)");
   sub->add_option("--realism", opts->realism,
                   "Realism profile over the scenario's own: ideal (no field error sources) or field (every source "
@@ -43,7 +56,9 @@ lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
                   "metadata.yaml, CDR messages, ROS 2 type names); the messages are the same in every format")
       ->capture_default_str()
       ->check(CLI::IsMember({"ros1", "mcap", "sqlite3"}));
+  lion::cli::addQuietFlag(sub, opts->quiet);
   sub->callback([opts] {
+    lion::cli::applyQuiet(opts->quiet);
     std::string path;
     try {
       path = lion::sim::findScenario(opts->scenario);
@@ -62,8 +77,13 @@ lion::cli::CommandRegistrar reg(20, [](CLI::App& app) {
     lion::cli::Interrupt interrupt;  // SIGINT / SIGTERM end the simulation there, the bag closed whole
     const lion::sim::SimOutputNames names =
         lion::sim::defaultOutputNames(scenario, lion::sim::parseSimBagFormat(opts->format));
-    const lion::sim::SimOutputResult r =
-        lion::sim::writeSimulation(sim, opts->out_dir, names, [] { return lion::cli::Interrupt::requested(); });
+    lion::cli::ProgressLine progress("simulate", lion::cli::ProgressLine::Unit::kDataSeconds,
+                                     sim.endTime() - sim.startTime(), lion::cli::ProgressLine::wanted(opts->quiet));
+    std::function<void(double)> on_time;
+    if (progress.enabled()) on_time = [&progress, &sim](double t) { progress.update(t - sim.startTime()); };
+    const lion::sim::SimOutputResult r = lion::sim::writeSimulation(
+        sim, opts->out_dir, names, [] { return lion::cli::Interrupt::requested(); }, on_time);
+    progress.finish();
     const auto t2 = std::chrono::steady_clock::now();
     const double setup_s = std::chrono::duration<double>(t1 - t0).count();
     const double run_s = std::chrono::duration<double>(t2 - t1).count();

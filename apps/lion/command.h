@@ -24,9 +24,6 @@ struct CommandRegistrar {
 /// Adds every registered subcommand to app, in order.
 void setupCommands(CLI::App& app);
 
-/// True when stdout is a terminal (progress bars only then).
-bool stdoutIsTerminal();
-
 /// The command line the process was started with (set by main; words with spaces quoted).
 void setCommandLine(int argc, const char* const* argv);
 const std::string& commandLine();

@@ -11,6 +11,7 @@
 #include "command.h"
 #include "lion/config/field.h"
 #include "lion/version.h"
+#include "progress.h"
 
 namespace lion::cli {
 namespace {
@@ -27,8 +28,6 @@ void setupCommands(CLI::App& app) {
   std::stable_sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [order, setup] : r) setup(app);
 }
-
-bool stdoutIsTerminal() { return isatty(STDOUT_FILENO) != 0; }
 
 namespace {
 std::string& commandLineStore() {
@@ -54,13 +53,16 @@ const std::string& commandLine() { return commandLineStore(); }
 int main(int argc, char** argv) {
   CLI::App app{"LION: Lidar-Inertial Observability-Aware Navigator (C++)"};
   app.require_subcommand(0, 1);
+  app.option_defaults()->always_capture_default();  // every --help shows the defaults
   app.set_version_flag("--version", std::string("lion ") + LION_VERSION);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace | debug | info | warn | error | off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
 
-  // Logs go to stderr so stdout stays clean for tables and data.
-  auto logger = spdlog::stderr_color_mt("lion");
+  // Logs go to stderr so stdout stays clean for tables and data; a progress line on the
+  // terminal is erased before each message and redrawn after.
+  auto logger = std::make_shared<spdlog::logger>(
+      "lion", lion::cli::progressAwareSink(std::make_shared<spdlog::sinks::stderr_color_sink_mt>()));
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
@@ -82,7 +84,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (app.get_subcommands().empty()) {
-    std::cout << app.help();
+    std::cerr << app.help() << "\nA subcommand is needed (lion SUBCOMMAND --help for its options).\n";
+    return 2;
   }
   return 0;
 }

@@ -106,7 +106,14 @@ MethodRunStats runMethodOnSimulation(const sim::Scenario& scenario, const Method
   stats.method = o.method;
   GroundTruthChannel gt(o, stats);
   sim::SimulatorSource source(simulator, {{}, [&gt](const sim::GroundTruthSample& g) { gt.add(g); }});
-  const FeedResult fed = feed(source, pipeline);
+  FeedOptions fo;
+  if (o.on_progress) {
+    const double t0 = simulator.startTime(), total = simulator.endTime() - t0;
+    fo.on_message = [&o, t0, total, n = std::size_t{0}](const SensorMessage& m) mutable {
+      if (++n % 16 == 0) o.on_progress(m.t - t0, total);
+    };
+  }
+  const FeedResult fed = feed(source, pipeline, fo);
   writer.close();
   gt.close();
 

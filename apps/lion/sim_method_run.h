@@ -4,6 +4,7 @@
 /// `lion run` into a directory and timing the pipeline with TimedPipeline
 /// (lion/pipeline/timed_pipeline.h): the wall time of every call that processed a scan
 /// and of every other IMU call, file writing excluded. Used by `lion bench`.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,8 @@ struct MethodRunOptions {
   bool write_ground_truth = false;   ///< also out_dir/../groundtruth.tum
   std::string config_overlay;        ///< YAML read over the simulator's calibration config ("" = none)
   double rss_sample_period = 60.0;   ///< resident memory sampled every this many data seconds
+  /// Called with (data seconds done, data seconds in all) as the run goes (a progress line).
+  std::function<void(double, double)> on_progress;
 };
 
 struct MethodRunStats {

@@ -41,6 +41,12 @@ class McapRecording : public RecordingReader {
   RecordingFormat format() const override { return RecordingFormat::kMcap; }
   std::string describe() const override { return compressionNote(reader_->report()); }
   const std::vector<RecordingTopic>& topics() const override { return topics_; }
+  RecordingSpan span() const override {
+    const McapReadReport& r = reader_->report();
+    if (!r.has_statistics || r.statistics.message_count == 0) return {};
+    return {true, static_cast<std::int64_t>(r.statistics.message_start_time),
+            static_cast<std::int64_t>(r.statistics.message_end_time)};
+  }
   void selectTopics(const std::set<std::size_t>& topics) override { selected_ = topics; }
 
   bool next(RecordedMessage& out) override {

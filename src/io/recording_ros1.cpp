@@ -31,6 +31,11 @@ class Ros1Recording : public RecordingReader {
           topics_[it->second].type += "|" + c->datatype;  // two types on one topic: decoding refuses it
         }
       }
+      if (all.size() > 0) {
+        span_.known = true;
+        span_.start_ns = static_cast<std::int64_t>(all.getBeginTime().toNSec());
+        span_.end_ns = static_cast<std::int64_t>(all.getEndTime().toNSec());
+      }
       for (RecordingTopic& t : topics_) {
         rosbag::View v(bag_, rosbag::TopicQuery(t.name));
         t.message_count = v.size();
@@ -46,6 +51,7 @@ class Ros1Recording : public RecordingReader {
   RecordingFormat format() const override { return RecordingFormat::kRos1Bag; }
   std::string describe() const override { return "ROS 1 bag"; }
   const std::vector<RecordingTopic>& topics() const override { return topics_; }
+  RecordingSpan span() const override { return span_; }
 
   void selectTopics(const std::set<std::size_t>& topics) override {
     selected_.clear();
@@ -89,6 +95,7 @@ class Ros1Recording : public RecordingReader {
   std::string path_;
   rosbag::Bag bag_;
   std::vector<RecordingTopic> topics_;
+  RecordingSpan span_;
   std::vector<std::string> selected_;
   std::map<std::string, std::size_t> index_;
   std::unique_ptr<rosbag::View> view_;

@@ -21,6 +21,7 @@ struct Rosbag2Metadata {
   std::vector<std::string> files;
   std::vector<RecordingTopic> topics;
   std::string compression_format, compression_mode;
+  RecordingSpan span;  ///< starting_time and duration
 };
 
 Rosbag2Metadata parseMetadata(const std::string& dir) {
@@ -34,6 +35,13 @@ Rosbag2Metadata parseMetadata(const std::string& dir) {
     m.storage = info["storage_identifier"].as<std::string>("");
     if (const YAML::Node files = info["relative_file_paths"]; files && files.IsSequence()) {
       for (const YAML::Node& f : files) m.files.push_back(f.as<std::string>());
+    }
+    const YAML::Node start = info["starting_time"], duration = info["duration"];
+    if (start && start.IsMap() && start["nanoseconds_since_epoch"] && duration && duration.IsMap() &&
+        duration["nanoseconds"]) {
+      m.span.known = true;
+      m.span.start_ns = start["nanoseconds_since_epoch"].as<std::int64_t>();
+      m.span.end_ns = m.span.start_ns + duration["nanoseconds"].as<std::int64_t>();
     }
     m.compression_format = info["compression_format"].as<std::string>("");
     m.compression_mode = info["compression_mode"].as<std::string>("");
@@ -103,6 +111,7 @@ class Rosbag2Directory : public RecordingReader {
            (meta_.compression_mode.empty() ? "" : ", " + meta_.compression_format + " per " + meta_.compression_mode);
   }
   const std::vector<RecordingTopic>& topics() const override { return topics_; }
+  RecordingSpan span() const override { return meta_.span; }
   void selectTopics(const std::set<std::size_t>& topics) override { selected_ = topics; }
 
   bool next(RecordedMessage& out) override {

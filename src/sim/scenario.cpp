@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -109,6 +110,18 @@ std::string findScenario(const std::string& name_or_path, const std::vector<std:
     tried += "\n  " + dir;
   }
   throw std::runtime_error("no scenario named '" + name_or_path + "'; looked for " + name_or_path + ".yaml in:" + tried);
+}
+
+std::vector<std::string> scenarioNames(const std::vector<std::string>& extra_dirs) {
+  namespace fs = std::filesystem;
+  std::set<std::string> names;
+  for (const std::string& dir : scenarioSearchPath(extra_dirs)) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->path().extension() == ".yaml" && it->is_regular_file(ec)) names.insert(it->path().stem().string());
+    }
+  }
+  return {names.begin(), names.end()};
 }
 
 }  // namespace lion::sim

@@ -98,7 +98,8 @@ std::string header(const Simulator& sim) {
 }  // namespace
 
 SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, const SimOutputNames& frames,
-                                const std::function<bool()>& stop_requested) {
+                                const std::function<bool()>& stop_requested,
+                                const std::function<void(double)>& on_time) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
@@ -135,6 +136,7 @@ SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, cons
   double t_last = sim.startTime();
   while (!(res.stopped = stop_requested && stop_requested()) && sim.next(msg)) {
     t_last = msg.t;
+    if (on_time) on_time(msg.t);
     switch (msg.kind) {
       case SimMessage::Kind::kImu:
         bag.writeImu(frames.imu_topic, msg.imu, frames.imu);

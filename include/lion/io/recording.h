@@ -38,6 +38,13 @@ struct RecordedMessage {
   std::vector<std::uint8_t> data;   ///< serialized message (for CDR: with its 4-byte encapsulation header)
 };
 
+/// The record-time span of a recording as its index or metadata states it.
+struct RecordingSpan {
+  bool known = false;  ///< false: the container states none (read to know)
+  std::int64_t start_ns = 0, end_ns = 0;
+  double seconds() const { return known ? 1e-9 * static_cast<double>(end_ns - start_ns) : 0.0; }
+};
+
 /// A container being read. Errors (missing or corrupt file, truncation that loses data
 /// in the middle) throw BagError (lion/io/bag_reader.h) naming the file and the problem.
 class RecordingReader {
@@ -58,6 +65,9 @@ class RecordingReader {
   /// Where the recording is damaged and messages were lost (a truncated MCAP: its cut,
   /// after every complete message before it was read); empty when intact.
   virtual std::vector<std::string> damage() const { return {}; }
+  /// First and last record time from the index / metadata (ROS 1 index, MCAP statistics,
+  /// rosbag2 metadata.yaml); unknown for a bare .db3 and an MCAP without statistics.
+  virtual RecordingSpan span() const { return {}; }
 };
 
 /// Format of what is at `path` (a file or a directory), from its content. Throws BagError

@@ -79,5 +79,8 @@ std::vector<std::string> scenarioSearchPath(const std::vector<std::string>& extr
 /// A path to an existing .yaml file is returned as is; otherwise NAME.yaml is looked up in
 /// the search path. Throws std::runtime_error listing the directories tried.
 std::string findScenario(const std::string& name_or_path, const std::vector<std::string>& extra_dirs = {});
+/// The names findScenario() finds by name (NAME of every NAME.yaml in the search path),
+/// sorted, each once.
+std::vector<std::string> scenarioNames(const std::vector<std::string>& extra_dirs = {});
 
 }  // namespace lion::sim

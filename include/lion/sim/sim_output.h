@@ -63,7 +63,9 @@ LionConfig calibrationConfig(const Simulator& sim, const SimOutputNames& names =
 /// `stop_requested` (e.g. a signal's flag) is polled after each message: when it returns
 /// true the simulation ends there, and the bag is closed with its index as at the end.
 /// Throws std::runtime_error / BagError when a file cannot be written.
+/// `on_time` (e.g. a progress line) is called after each message with its time [s].
 SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, const SimOutputNames& names = {},
-                                const std::function<bool()>& stop_requested = {});
+                                const std::function<bool()>& stop_requested = {},
+                                const std::function<void(double)>& on_time = {});
 
 }  // namespace lion::sim
