@@ -172,12 +172,12 @@ TEST_F(FirstHourCli, ProgressLineOnlyOnATerminal) {
   EXPECT_TRUE(has(tty.out, "\rrun: ")) << tty.out;
   EXPECT_TRUE(has(tty.out, " s of data (")) << tty.out;
   EXPECT_TRUE(has(tty.out, "x real time, ETA ")) << tty.out;
-  EXPECT_TRUE(has(tty.out, "[info]")) << tty.out;
+  EXPECT_TRUE(has(tty.out, "extrinsic T_B_L from config file")) << tty.out;  // an info log
 
   const Result quiet = onTerminal(cmd + (dir_ / "quiet").string() + " --quiet");
   EXPECT_EQ(quiet.status, 0) << quiet.out;
   EXPECT_FALSE(has(quiet.out, "s of data (")) << quiet.out;
-  EXPECT_FALSE(has(quiet.out, "[info]")) << quiet.out;
+  EXPECT_FALSE(has(quiet.out, "extrinsic T_B_L from config file")) << quiet.out;
   EXPECT_TRUE(has(quiet.out, "final health")) << quiet.out;  // the summary stays
 
   const Result pipe = run(cmd + (dir_ / "pipe").string());
