@@ -103,7 +103,20 @@ TEST_F(FormatsCli, DamagedRos2RecordingsAreClearErrors) {
   const fs::path gone = dir_ / "gone";
   fs::create_directories(gone);
   fs::copy_file(bag / "metadata.yaml", gone / "metadata.yaml");
-  for (const fs::path& p : {cut, gone}) {
+  // An MCAP with one byte of a chunk flipped: its CRC (or the decompression) fails.
+  simulate("mcap");
+  const fs::path flipped = dir_ / "flipped.mcap";
+  fs::copy_file(dir_ / "mcap/arch-coal-mine/arch-coal-mine_0.mcap", flipped);
+  {
+    std::fstream f(flipped, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(fs::file_size(flipped) / 3));
+    char c = 0;
+    f.read(&c, 1);
+    f.seekp(static_cast<std::streamoff>(fs::file_size(flipped) / 3));
+    c = static_cast<char>(c ^ 0x5a);
+    f.write(&c, 1);
+  }
+  for (const fs::path& p : {cut, gone, flipped}) {
     SCOPED_TRACE(p.string());
     const Result info = run(lion() + " info " + p.string());
     EXPECT_NE(info.status, 0) << info.out;
