@@ -92,6 +92,60 @@ TEST(SimOutputFormats, Ros1McapAndSqlite3HoldTheSameMessages) {
   }
 }
 
+/// A Mid-360 in the room, its IMU in g, recorded as Livox CustomMsg on /livox/lidar.
+TEST(SimOutputFormats, LivoxCustomMsgReadsTheSameInRos1AndMcap) {
+  const fs::path root = fs::path(LION_BINARY_DIR) / "test-sim-out" / "formats-livox";
+  std::vector<std::vector<SensorMessage>> streams;
+  for (SimBagFormat f : {SimBagFormat::kRos1, SimBagFormat::kMcap}) {
+    Scenario s = test::roomScenario(1.5);
+    s.lidar.model = "livox-mid360";
+    s.lidar.rate_error_sigma = 0.0;
+    s.lidar.min_range = 0.1;
+    s.imu.output_unit = "g";
+    SimulatorOptions o;
+    o.seed = 3;
+    Simulator sim(s, std::shared_ptr<const World>(World::fromMesh(test::boxRoom())), o);
+    fs::remove_all(root / toString(f));
+    const SimOutputNames names = defaultOutputNames(s, f);
+    ASSERT_TRUE(names.livox_custom_msg);
+    const SimOutputResult r = writeSimulation(sim, (root / toString(f)).string(), names);
+    const BagSummary summary = summarizeBag(r.bag_path);
+    bool found = false;
+    for (const BagTopicSummary& t : summary.topics) {
+      if (t.topic != "/livox/lidar") continue;
+      found = true;
+      EXPECT_EQ(canonicalTypeName(t.type), f == SimBagFormat::kRos1 ? "livox_ros_driver/CustomMsg"
+                                                                    : "livox_ros_driver2/CustomMsg");
+      EXPECT_EQ(t.layout.vendor, "livox");
+      EXPECT_EQ(t.layout.time_field, "offset_time");
+      EXPECT_GT(t.first_cloud_points, 15000u);
+    }
+    EXPECT_TRUE(found);
+    BagReaderOptions opt;
+    opt.imu_topic = "/livox/imu";
+    opt.lidar_topic = "/livox/lidar";
+    BagReader reader(r.bag_path, opt);
+    std::vector<SensorMessage> msgs;
+    SensorMessage m;
+    while (reader.next(m)) msgs.push_back(m);
+    ASSERT_GT(msgs.size(), 200u);
+    std::size_t scans = 0;
+    for (const SensorMessage& x : msgs) {
+      if (x.kind == SensorMessage::Kind::kImu) {
+        EXPECT_NEAR(x.imu.acc_B.norm(), 1.0, 0.3);  // in g
+      }
+      if (x.kind == SensorMessage::Kind::kLidar) {
+        ++scans;
+        EXPECT_EQ(x.lidar.time_source, PointTimeSource::kMeasured);
+      }
+    }
+    EXPECT_GE(scans, 10u);
+    streams.push_back(std::move(msgs));
+  }
+  ASSERT_EQ(streams[0].size(), streams[1].size());
+  for (std::size_t i = 0; i < streams[0].size(); ++i) expectSame(streams[0][i], streams[1][i], i);
+}
+
 TEST(SimOutputFormats, TheExtrinsicComesFromTfStaticInEveryFormat) {
   const fs::path root = fs::path(LION_BINARY_DIR) / "test-sim-out" / "formats-tf";
   for (SimBagFormat f : {SimBagFormat::kRos1, SimBagFormat::kMcap, SimBagFormat::kSqlite3}) {
