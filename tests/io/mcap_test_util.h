@@ -5,7 +5,10 @@
 #include <lz4frame.h>
 #include <zstd.h>
 
+#include <unistd.h>
+
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -18,6 +21,30 @@
 namespace lion::test {
 
 using Bytes = std::vector<std::uint8_t>;
+
+/// A per-process directory for test files, in /dev/shm where it exists (the MCAP tests
+/// write and read thousands of small files: a cut or flip at every byte), removed when the
+/// test program ends.
+class McapTempDir {
+ public:
+  explicit McapTempDir(const std::string& prefix) {
+    namespace fs = std::filesystem;
+    const fs::path shm = "/dev/shm";
+    std::error_code ec;
+    dir_ = (fs::is_directory(shm, ec) ? shm : fs::temp_directory_path()) / (prefix + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  ~McapTempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  McapTempDir(const McapTempDir&) = delete;
+  McapTempDir& operator=(const McapTempDir&) = delete;
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+ private:
+  std::filesystem::path dir_;
+};
 
 struct McapWriteOptions {
   bool chunked = false;

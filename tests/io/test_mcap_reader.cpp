@@ -26,30 +26,9 @@ using test::McapTestWriter;
 using test::McapWriteOptions;
 namespace fs = std::filesystem;
 
-/// A file name in a per-process directory, in /dev/shm where it exists: the tests below
-/// write and read thousands of small files (a cut or flip at every byte), and on a busy
-/// disk each rewrite of a file waits for it. Removed when the test program ends.
-class McapTempDir {
- public:
-  McapTempDir() {
-    const fs::path shm = "/dev/shm";
-    std::error_code ec;
-    dir_ = (fs::is_directory(shm, ec) ? shm : fs::temp_directory_path()) /
-           ("lion_mcap_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  ~McapTempDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  fs::path dir_;
-};
-
+/// A file name in the tests' per-process directory (mcap_test_util.h).
 std::string tempPath(const std::string& name) {
-  static const McapTempDir dir;
+  static const test::McapTempDir dir("lion_mcap_test_");
   return dir.path(name);
 }
 

@@ -28,27 +28,8 @@ namespace fs = std::filesystem;
 using test::Bytes;
 using Compression = McapWriterOptions::Compression;
 
-class TempDir {
- public:
-  TempDir() {
-    std::error_code ec;
-    const fs::path shm = "/dev/shm";
-    dir_ = (fs::is_directory(shm, ec) ? shm : fs::temp_directory_path()) /
-           ("lion_mcapw_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  fs::path dir_;
-};
-
 std::string tempPath(const std::string& name) {
-  static const TempDir dir;
+  static const test::McapTempDir dir("lion_mcapw_test_");
   return dir.path(name);
 }
 
