@@ -1,6 +1,8 @@
-// lion report DIR [--gt FILE] [--calibration FILE] [--kappa-threshold K] [--out FILE]:
-// one self-contained HTML page with the paper's figures remade on a directory of runs
-// (DIR/<method>/odometry.tum ...). Prints the absolute path of the page.
+// lion report DIR [--gt FILE] [--calibration FILE] [--bag BAG] [--gps-topic TOPIC]
+//                  [--kappa-threshold K] [--out FILE]:
+// one self-contained HTML page on a directory of runs (DIR/<method>/odometry.tum ...): the
+// paper's figures with a ground truth, the run's own figures (and the comparison against a
+// GPS track of the recording) always. Prints the absolute path of the page.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,15 +25,27 @@ struct ReportCliOptions {
 
 lion::cli::CommandRegistrar reg(70, [](CLI::App& app) {
   auto opts = std::make_shared<ReportCliOptions>();
-  auto* sub = app.add_subcommand("report", "Write an HTML report (the paper's figures) for a directory of runs");
+  auto* sub = app.add_subcommand("report", "Write an HTML report for a directory of runs (with or without ground truth)");
   sub->add_option("dir", opts->dir, "Directory with one subdirectory per method (each with an odometry.tum)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  sub->add_option("--gt", opts->report.gt_file, "Ground truth (TUM); default DIR/groundtruth.tum or DIR/sim/groundtruth.tum")
+  sub->add_option("--gt", opts->report.gt_file,
+                  "Ground truth (TUM); default DIR/groundtruth.tum or DIR/sim/groundtruth.tum, else none (the run's own "
+                  "figures)")
       ->check(CLI::ExistingFile);
   sub->add_option("--calibration", opts->report.calibration_file,
-                  "LionConfig YAML with the true extrinsic and the kappa threshold; default DIR/sim/calibration.yaml")
+                  "LionConfig YAML with the true extrinsic and the kappa threshold; default DIR/calibration.yaml or "
+                  "DIR/sim/calibration.yaml")
       ->check(CLI::ExistingFile);
+  sub->add_option("--bag", opts->report.gps_bag,
+                  "Recording with a GPS track (sensor_msgs/NavSatFix, ROS 1 bag); default the bag of a method's run.txt")
+      ->check(CLI::ExistingPath);
+  sub->add_option("--gps-topic", opts->report.gps_topic,
+                  "NavSatFix topic; default the recording's only NavSatFix topic (none: no GPS comparison)");
+  sub->add_option("--gps-align-distance", opts->report.gps.align_distance,
+                  "GPS track length over which each method is fitted (yaw and shift) [m]")
+      ->capture_default_str()
+      ->check(lion::cli::finitePositive());
   auto* kappa = sub->add_option("--kappa-threshold", opts->kappa_threshold,
                                 "Threshold line on the kappa plot (default: the calibration's)")
                     ->check(lion::cli::finitePositive());

@@ -39,6 +39,7 @@ PositionTrackResult comparePositionTrack(const std::vector<StampedPosition>& ref
   PositionTrackResult out;
   out.pairs = ref_p.size();
   out.duration = times.back() - times.front();
+  out.t = times;
   // Reference path length (horizontal), counting steps of at least path_min_step.
   out.distance.resize(ref_p.size());
   Eigen::Vector2d last = ref_p.front().head<2>();

@@ -1,5 +1,6 @@
 // The per-method CSV files read by `lion report` (apps/lion/run_writer.cpp writes them):
-// observability.csv, extrinsics.csv, switches.csv. Columns are found by their header name.
+// observability.csv, extrinsics.csv, switches.csv, health.csv. Columns are found by their
+// header name.
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -91,6 +92,13 @@ class CsvFile {
     return v;
   }
 
+  /// As number(), but "nan" (a value the writer leaves undefined) is accepted.
+  double numberOrNan(const Row& row, std::size_t col) const {
+    const std::string& s = text(row, col);
+    if (s == "nan" || s == "-nan" || s == "NaN") return std::nan("");
+    return number(row, col);
+  }
+
  private:
   std::string path_;
   std::vector<std::string> header_;
@@ -153,6 +161,25 @@ std::vector<SwitchEvent> readSwitchesCsv(const std::string& path) {
     // The reason is the last column; a stray comma in it is kept.
     for (std::size_t i = cr; i < row.fields.size(); ++i) s.reason += (i > cr ? "," : "") + row.fields[i];
     out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<HealthSample> readHealthCsv(const std::string& path) {
+  const CsvFile csv(path, {"t", "state", "kappa", "frontend_ms", "backend_ms", "reason"});
+  const std::size_t ct = csv.column("t"), cs = csv.column("state"), ck = csv.column("kappa"),
+                    cf = csv.column("frontend_ms"), cb = csv.column("backend_ms"), cr = csv.column("reason");
+  std::vector<HealthSample> out;
+  for (const auto& row : csv.rows()) {
+    HealthSample h;
+    h.t = csv.number(row, ct);
+    h.state = csv.text(row, cs);
+    h.kappa = csv.numberOrNan(row, ck);
+    h.frontend_ms = csv.numberOrNan(row, cf);
+    h.backend_ms = csv.numberOrNan(row, cb);
+    // The reason is the last column; a stray comma in it is kept.
+    for (std::size_t i = cr; i < row.fields.size(); ++i) h.reason += (i > cr ? "," : "") + row.fields[i];
+    out.push_back(h);
   }
   return out;
 }

@@ -1,7 +1,9 @@
-// `lion report`: reads a directory of runs (ground truth, calibration, one directory per
-// method) and evaluates every method against the ground truth.
+// `lion report`: reads a directory of runs (ground truth and calibration when present, one
+// directory per method) and evaluates every method against the ground truth.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -14,6 +16,7 @@
 #include "lion/eval/association.h"
 #include "lion/eval/eval_error.h"
 #include "lion/eval/report.h"
+#include "report_gps.h"
 
 namespace lion {
 namespace fs = std::filesystem;
@@ -24,13 +27,28 @@ bool isFile(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
-std::string findGroundTruth(const fs::path& dir, const std::string& given) {
+/// The given file, else the first of `names` in DIR; "" when none is there.
+std::string findInDir(const fs::path& dir, const std::string& given, const std::vector<fs::path>& names) {
   if (!given.empty()) return given;
-  for (const fs::path& p : {dir / "groundtruth.tum", dir / "sim" / "groundtruth.tum"}) {
-    if (isFile(p)) return p.string();
+  for (const fs::path& name : names) {
+    if (isFile(dir / name)) return (dir / name).string();
   }
-  throw std::runtime_error("no ground truth in '" + dir.string() +
-                           "': expected groundtruth.tum or sim/groundtruth.tum (or pass --gt FILE)");
+  return "";
+}
+
+/// Earliest stamp of the data read (ground truth, GPS, every method's files).
+double earliestStamp(const ReportData& data) {
+  double t0 = std::numeric_limits<double>::infinity();
+  const auto take = [&t0](double t) { t0 = std::min(t0, t); };
+  if (!data.ground_truth.empty()) take(data.ground_truth.front().t);
+  if (!data.gps.empty()) take(data.gps.front().t);
+  for (const ReportMethod& m : data.methods) {
+    if (!m.odometry.empty()) take(sortedUnique(m.odometry).front().t);
+    if (!m.observability.empty()) take(m.observability.front().t);
+    if (!m.health.empty()) take(m.health.front().t);
+    if (!m.extrinsics.empty()) take(m.extrinsics.front().t);
+  }
+  return std::isfinite(t0) ? t0 : 0.0;
 }
 
 /// Method directories: immediate subdirectories with an odometry.tum; lion first, then by name.
@@ -70,17 +88,22 @@ ReportMethod loadMethod(const fs::path& dir, const Trajectory& gt, const ReportO
   m.name = dir.filename().string();
   m.dir = dir.string();
   const std::string odometry = (dir / "odometry.tum").string();
-  m.odometry = readTum(odometry);
+  m.odometry = sortedUnique(readTum(odometry));
   if (m.odometry.empty()) throw std::runtime_error("'" + odometry + "' has no poses");
-  try {
-    m.eval = evaluate(gt, m.odometry, config);
-    m.errors = computeErrorSeries(gt, m.odometry, config);
-  } catch (const EvalError& e) {
-    throw std::runtime_error("cannot evaluate '" + odometry + "' against the ground truth: " + e.what());
+  if (!gt.empty()) {
+    try {
+      m.eval = evaluate(gt, m.odometry, config);
+      m.errors = computeErrorSeries(gt, m.odometry, config);
+      m.evaluated = true;
+    } catch (const EvalError& e) {
+      throw std::runtime_error("cannot evaluate '" + odometry + "' against the ground truth: " + e.what());
+    }
   }
   if (isFile(dir / "observability.csv")) m.observability = readObservabilityCsv((dir / "observability.csv").string());
   if (isFile(dir / "extrinsics.csv")) m.extrinsics = readExtrinsicsCsv((dir / "extrinsics.csv").string());
   if (isFile(dir / "switches.csv")) m.switches = readSwitchesCsv((dir / "switches.csv").string());
+  if (isFile(dir / "health.csv")) m.health = readHealthCsv((dir / "health.csv").string());
+  m.bag = readRunBag(dir.string());
   m.map_points = loadMap(dir, options.max_map_points);
   return m;
 }
@@ -100,8 +123,54 @@ ErrorSeries computeErrorSeries(const Trajectory& gt, const Trajectory& est, cons
     s.position_error.push_back((p.T_W_gt.translation() - T_est.translation()).norm());
     s.attitude_error.push_back(rotationAngleBetween(p.T_W_gt.linear(), T_est.linear()));
     s.position.push_back(T_est.translation());
+    s.position_gt.push_back(p.T_W_gt.translation());
+  }
+  // Lateral error: across the ground truth's horizontal direction of travel, taken over
+  // at least kTangentBase metres around each pose (the last direction where it stands still).
+  constexpr double kTangentBase = 0.5;
+  const std::size_t n = s.position_gt.size();
+  Eigen::Vector2d tangent(1.0, 0.0);
+  double travelled = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0) travelled += (s.position_gt[k] - s.position_gt[k - 1]).head<2>().norm();
+    std::size_t a = k, b = k;
+    while (b + 1 < n && (s.position_gt[b] - s.position_gt[k]).head<2>().norm() < kTangentBase) ++b;
+    while (a > 0 && (s.position_gt[b] - s.position_gt[a]).head<2>().norm() < kTangentBase) --a;
+    const Eigen::Vector2d d = (s.position_gt[b] - s.position_gt[a]).head<2>();
+    if (d.norm() >= kTangentBase) tangent = d.normalized();
+    const Eigen::Vector2d e = (s.position[k] - s.position_gt[k]).head<2>();
+    s.lateral_error.push_back(-tangent.y() * e.x() + tangent.x() * e.y());
+    s.distance.push_back(travelled);
   }
   return s;
+}
+
+double headingChangeDeg(const Trajectory& trajectory, double step) {
+  if (trajectory.empty()) return 0.0;
+  Eigen::Vector2d last = trajectory.front().T.translation().head<2>();
+  bool started = false;
+  double heading = 0.0, lo = 0.0, hi = 0.0;
+  for (const StampedPose& p : trajectory) {
+    const Eigen::Vector2d d = p.T.translation().head<2>() - last;
+    if (d.norm() < step) continue;
+    const double h = std::atan2(d.y(), d.x());
+    heading = started ? heading + std::remainder(h - heading, 2.0 * M_PI) : h;  // unwrapped
+    if (!started) lo = hi = heading;
+    started = true;
+    lo = std::min(lo, heading);
+    hi = std::max(hi, heading);
+    last = p.T.translation().head<2>();
+  }
+  return (hi - lo) * 180.0 / M_PI;
+}
+
+bool ReportMethod::extrinsicFixed() const {
+  if (extrinsics.size() < 2) return false;
+  const ExtrinsicSample& a = extrinsics.front();
+  for (const ExtrinsicSample& e : extrinsics) {
+    if ((e.translation - a.translation).norm() > 1e-9 || e.rotation.angularDistance(a.rotation) > 1e-9) return false;
+  }
+  return true;
 }
 
 ReportData loadReportData(const std::string& dir_name, const ReportOptions& options) {
@@ -110,14 +179,14 @@ ReportData loadReportData(const std::string& dir_name, const ReportOptions& opti
   if (!fs::is_directory(dir, ec)) throw std::runtime_error("'" + dir_name + "' is not a directory");
   ReportData data;
   data.dir = dir_name;
-  data.gt_file = findGroundTruth(dir, options.gt_file);
-  data.ground_truth = sortedUnique(readTum(data.gt_file));
-  if (data.ground_truth.empty()) throw std::runtime_error("the ground truth '" + data.gt_file + "' has no poses");
-
-  data.calibration_file = options.calibration_file;
-  if (data.calibration_file.empty() && isFile(dir / "sim" / "calibration.yaml")) {
-    data.calibration_file = (dir / "sim" / "calibration.yaml").string();
+  data.gt_file = findInDir(dir, options.gt_file, {"groundtruth.tum", fs::path("sim") / "groundtruth.tum"});
+  if (!data.gt_file.empty()) {
+    data.ground_truth = sortedUnique(readTum(data.gt_file));
+    if (data.ground_truth.empty()) throw std::runtime_error("the ground truth '" + data.gt_file + "' has no poses");
+    data.gt_heading_change_deg = headingChangeDeg(data.ground_truth);
   }
+  data.calibration_file =
+      findInDir(dir, options.calibration_file, {"calibration.yaml", fs::path("sim") / "calibration.yaml"});
   if (!data.calibration_file.empty()) {
     LionConfig config;
     try {
@@ -145,6 +214,8 @@ ReportData loadReportData(const std::string& dir_name, const ReportOptions& opti
     for (const std::string& w : data.warnings) msg += "; " + w;
     throw std::runtime_error(msg);
   }
+  loadGpsComparison(data, options);
+  data.t0 = earliestStamp(data);
   return data;
 }
 

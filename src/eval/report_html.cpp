@@ -8,82 +8,72 @@
 
 #include "lion/eval/report.h"
 #include "lion/eval/report_svg.h"
+#include "report_html_common.h"
 
 namespace lion {
 namespace {
 
 using svg::escapeXml;
+using namespace report;  // NOLINT: the page's shared helpers
 
-const char* const kPalette[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 const char* const kAxisColors[] = {"#1f77b4", "#2ca02c", "#d62728"};  // x, y, z
 const char* const kGroundTruthColor = "#000000";
-
-std::string methodColor(std::size_t i) { return kPalette[i % (sizeof(kPalette) / sizeof(kPalette[0]))]; }
-/// Earlier methods drawn wider, so a later curve on top of an earlier one leaves it visible.
-double methodWidth(std::size_t i) { return std::max(1.2, 2.8 - 0.5 * static_cast<double>(i)); }
-
-std::string fmt(double v, const char* f) {
-  if (!std::isfinite(v)) return "&ndash;";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
-svg::Style solid(const std::string& color, double width = 1.5) {
-  svg::Style s;
-  s.color = color;
-  s.width = width;
-  return s;
-}
-
-svg::Style dashed(const std::string& color, const std::string& dash = "6 4", double width = 1.5) {
-  svg::Style s = solid(color, width);
-  s.dash = dash;
-  return s;
-}
-
-std::string switchText(const ReportMethod& m, const SwitchEvent& s, double t0) {
-  return m.name + ": " + s.from + " -> " + s.to + " at t = " + svg::formatNumber(std::round((s.t - t0) * 100.0) / 100.0) +
-         " s" + (s.reason.empty() ? "" : " (" + s.reason + ")");
-}
-
-/// Each method's switches as dotted vertical lines in its colour.
-void addSwitchLines(svg::Plot& plot, const ReportData& data, double t0) {
-  for (std::size_t i = 0; i < data.methods.size(); ++i) {
-    for (const SwitchEvent& s : data.methods[i].switches) {
-      plot.vline(s.t - t0, dashed(methodColor(i), "2 3", 1.2), "switch " + switchText(data.methods[i], s, t0));
-    }
-  }
-}
-
-/// A time series (decimated, keeping peaks) against t - t0.
-void addTimeSeries(svg::Plot& plot, const std::string& name, const std::vector<double>& t, const std::vector<double>& y,
-                   double t0, std::size_t max_points, const svg::Style& style) {
-  std::vector<double> xs, ys;
-  for (std::size_t i : svg::decimateMinMax(y, max_points)) {
-    xs.push_back(t[i] - t0);
-    ys.push_back(y[i]);
-  }
-  plot.line(name, xs, ys, style);
-}
-
-std::string figure(const std::string& heading, const std::string& body, const std::string& caption) {
-  return "<section>\n<h2>" + heading + "</h2>\n" + body + "<p class=\"caption\">" + caption + "</p>\n</section>\n";
-}
-
-std::string plotBox(const svg::Plot& plot) { return "<div class=\"plotbox\">\n" + plot.render() + "</div>\n"; }
 
 std::string errorFigure(const ReportData& data, const ReportOptions& options, double t0, bool attitude) {
   svg::Plot plot(attitude ? "fig-attitude-error" : "fig-position-error", 1120, 340);
   plot.setTitle(attitude ? "Attitude error ||Log(R_gt^T R_est)||" : "Position error ||p_gt - p_est||");
-  plot.setXLabel("t [s]");
+  plot.setXLabel("t [s] (since the start of the recording)");
   plot.setYLabel(attitude ? "attitude error [rad]" : "position error [m]");
+  addDegenerateBands(plot, data, t0);
   for (std::size_t i = 0; i < data.methods.size(); ++i) {
     const ReportMethod& m = data.methods[i];
     addTimeSeries(plot, m.name, m.errors.t, attitude ? m.errors.attitude_error : m.errors.position_error, t0,
-                  options.max_points, solid(methodColor(i), methodWidth(i)));
+                  options.max_points, methodStyle(i));
   }
   addSwitchLines(plot, data, t0);
+  return plotBox(plot);
+}
+
+/// p_est' - p_gt along x, y and z, one plot per axis.
+std::string axisErrorFigures(const ReportData& data, const ReportOptions& options, double t0) {
+  std::string out;
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    svg::Plot plot(std::string("fig-error-") + axes[a], 1120, 260);
+    plot.setTitle(std::string("Error along ") + axes[a] + ": p_est - p_gt");
+    plot.setXLabel("t [s] (since the start of the recording)");
+    plot.setYLabel(std::string(axes[a]) + " error [m]");
+    addDegenerateBands(plot, data, t0);
+    plot.hline(0.0, solid("#999999", 1.0), "");
+    for (std::size_t i = 0; i < data.methods.size(); ++i) {
+      const ErrorSeries& e = data.methods[i].errors;
+      std::vector<double> v;
+      for (std::size_t k = 0; k < e.position.size(); ++k) v.push_back(e.position[k][a] - e.position_gt[k][a]);
+      addTimeSeries(plot, data.methods[i].name, e.t, v, t0, options.max_points, methodStyle(i));
+    }
+    addSwitchLines(plot, data, t0);
+    out += plotBox(plot);
+  }
+  return out;
+}
+
+/// The signed error across the direction of travel against the distance travelled: the
+/// top view's lateral error, at a scale where it shows.
+std::string lateralErrorFigure(const ReportData& data, const ReportOptions& options) {
+  svg::Plot plot("fig-lateral-error", 1120, 300);
+  plot.setTitle("Lateral error (across the ground truth's direction of travel, left positive)");
+  plot.setXLabel("distance along the ground truth [m]");
+  plot.setYLabel("lateral error [m]");
+  plot.hline(0.0, solid("#999999", 1.0), "");
+  for (std::size_t i = 0; i < data.methods.size(); ++i) {
+    const ErrorSeries& e = data.methods[i].errors;
+    std::vector<double> xs, ys;
+    for (std::size_t k : svg::decimateStride(e.distance.size(), options.max_points)) {
+      xs.push_back(e.distance[k]);
+      ys.push_back(e.lateral_error[k]);
+    }
+    plot.line(data.methods[i].name, xs, ys, methodStyle(i));
+  }
   return plotBox(plot);
 }
 
@@ -119,7 +109,7 @@ std::string trajectoryFigure(const ReportData& data, const ReportOptions& option
       xs.push_back(m.errors.position[k].x());
       ys.push_back(m.errors.position[k].y());
     }
-    plot.line(m.name, xs, ys, solid(methodColor(i), methodWidth(i)));
+    plot.line(m.name, xs, ys, methodStyle(i));
   }
   svg::Style start = solid("#ffffff", 5.0);
   plot.marker(gt.front().T.translation().x(), gt.front().T.translation().y(), start, "start");
@@ -165,7 +155,7 @@ std::string mapFigures(const ReportData& data, const ReportOptions& options) {
       xs.push_back(m.odometry[k].T.translation().x());
       ys.push_back(m.odometry[k].T.translation().y());
     }
-    plot.line(m.name, xs, ys, solid(methodColor(i), methodWidth(i)));
+    plot.line(m.name, xs, ys, methodStyle(i));
     out += plotBox(plot);
   }
   return out;
@@ -176,9 +166,10 @@ std::string extrinsicsFigures(const ReportData& data, const ReportOptions& optio
   for (std::size_t i = 0; i < data.methods.size(); ++i) {
     const ReportMethod& m = data.methods[i];
     if (m.extrinsics.empty()) continue;
+    const bool fixed = m.extrinsicFixed();
     svg::Plot plot("fig-extrinsics-" + std::to_string(i), 1120, 300);
-    plot.setTitle(m.name + ": extrinsic translation of T_B_L");
-    plot.setXLabel("t [s]");
+    plot.setTitle(m.name + ": extrinsic translation of T_B_L" + (fixed ? " - fixed (not estimated)" : ""));
+    plot.setXLabel("t [s] (since the start of the recording)");
     plot.setYLabel("translation [m]");
     std::vector<double> t;
     for (const ExtrinsicSample& e : m.extrinsics) t.push_back(e.t);
@@ -196,6 +187,11 @@ std::string extrinsicsFigures(const ReportData& data, const ReportOptions& optio
       }
     }
     addSwitchLines(plot, data, t0);
+    if (fixed) {
+      body += "<p class=\"fixed\" title=\"every row of extrinsics.csv holds the same T_B_L: the extrinsic was not "
+              "estimated online (extrinsics.estimate_online off), the flat lines are the configured value\">" +
+              escapeXml(m.name) + ": <b>fixed</b> extrinsic (not estimated)</p>\n";
+    }
     body += plotBox(plot);
   }
   if (body.empty()) body = "<p class=\"note\">No method wrote an extrinsics.csv.</p>\n";
@@ -251,8 +247,9 @@ std::string eigenPanel(const ObservabilitySample& s, double t0, const std::strin
 std::string observabilityFigure(const ReportData& data, const ReportOptions& options, double t0) {
   std::size_t first = data.methods.size();
   svg::Plot plot("fig-kappa", 1120, 340);
-  plot.setTitle("Condition number kappa(A_tt)");
-  plot.setXLabel("t [s]");
+  plot.setTitle("Condition number kappa(A_tt), degenerate stretches shaded");
+  plot.setXLabel("t [s] (since the start of the recording)");
+  addDegenerateBands(plot, data, t0);
   plot.setYLabel("kappa(A_tt)");
   plot.setLogY(true);
   for (std::size_t i = 0; i < data.methods.size(); ++i) {
@@ -264,7 +261,7 @@ std::string observabilityFigure(const ReportData& data, const ReportOptions& opt
       t.push_back(s.t);
       k.push_back(s.kappa);
     }
-    addTimeSeries(plot, m.name, t, k, t0, options.max_points, solid(methodColor(i), methodWidth(i)));
+    addTimeSeries(plot, m.name, t, k, t0, options.max_points, methodStyle(i));
   }
   if (first == data.methods.size()) return "<p class=\"note\">No method wrote an observability.csv.</p>\n";
   if (data.kappa_threshold) {
@@ -289,6 +286,17 @@ std::string observabilityFigure(const ReportData& data, const ReportOptions& opt
   return body;
 }
 
+/// "~" with a tooltip before a number that means little: the rotation of an ATE alignment
+/// about a nearly straight ground-truth path is not fixed by the positions.
+std::string rotationFlag(const ReportData& data, const EvalResult& r) {
+  const bool straight = data.gt_heading_change_deg < kStraightPathHeadingDeg;
+  if (r.ate.rotation_determined && !straight) return "";
+  return "<span class=\"flag\" title=\"means little: the ground-truth path is nearly straight (heading change " +
+         fmt(data.gt_heading_change_deg, "%.1f") + " deg, spread ratio " + fmt(r.ate.path_spread_ratio, "%.3g") +
+         "), so the alignment's rotation about it is not fixed by the positions; R (rad) is the attitude error "
+         "without that alignment\">~</span>";
+}
+
 std::string metricsTable(const ReportData& data) {
   std::ostringstream os;
   os << "<table class=\"metrics\">\n<tr><th>method</th><th>poses</th><th>associated</th><th>duration [s]</th>"
@@ -302,7 +310,7 @@ std::string metricsTable(const ReportData& data) {
        << "</td><td>" << fmt(r.paper.path_length, "%.2f") << "</td><td>" << fmt(r.paper.t_m, "%.3f") << "</td><td>"
        << fmt(r.paper.t_percent, "%.2f") << "</td><td>" << fmt(r.paper.R_rad, "%.4f") << "</td><td>"
        << fmt(r.paper.final_position_error, "%.3f") << "</td><td>" << fmt(r.ate.translation.rmse, "%.3f")
-       << "</td><td>" << fmt(r.ate.rotation.rmse, "%.4f") << "</td><td>"
+       << "</td><td>" << rotationFlag(data, r) << fmt(r.ate.rotation.rmse, "%.4f") << "</td><td>"
        << (r.rpe.translation.count > 0 ? fmt(r.rpe.translation.rmse, "%.3f") : "&ndash;") << "</td></tr>\n";
   }
   os << "</table>\n";
@@ -333,6 +341,7 @@ h3{font-size:14px;margin:10px 0 4px}.meta{font-size:13px;color:#444;margin:2px 0
 td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}td:first-child,th:first-child{text-align:left}
 table.switches td{text-align:left}.swatch{display:inline-block;width:12px;height:12px;margin-right:6px;vertical-align:-1px}
 .panels{display:flex;flex-wrap:wrap;gap:6px}.readout{font-size:11px;color:#555;height:14px;font-family:monospace}
+.flag{color:#a60;font-weight:bold;cursor:help;margin-right:2px}.fixed{font-size:13px;color:#444;margin:4px 0}
 .eig{font-size:11px;font-family:monospace;margin-left:64px}pre{font-size:12px;background:#f6f6f6;padding:6px}svg text{font-family:sans-serif}
 )";
 
@@ -368,19 +377,23 @@ const char* const kScript = R"(<script>
 </script>
 )";
 
-}  // namespace
 
-std::string renderReportHtml(const ReportData& data, const ReportOptions& options) {
-  const double t0 = data.ground_truth.front().t;
-  const double gt_length = pathLength(data.ground_truth, data.ground_truth.front().t, data.ground_truth.back().t);
+std::string pageHead(const ReportData& data, const ReportOptions& options) {
   std::ostringstream os;
   os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escapeXml(options.title)
      << ": " << escapeXml(data.dir) << "</title>\n<style>\n" << kStyle << "</style>\n</head>\n<body>\n";
   os << "<h1>" << escapeXml(options.title) << "</h1>\n";
-  os << "<p class=\"meta\">Runs: <code>" << escapeXml(data.dir) << "</code></p>\n";
-  os << "<p class=\"meta\">Ground truth: <code>" << escapeXml(data.gt_file) << "</code>, " << data.ground_truth.size()
-     << " poses, " << fmt(data.ground_truth.back().t - t0, "%.1f") << " s, " << fmt(gt_length, "%.1f")
-     << " m. Time axes start at its first stamp (" << fmt(t0, "%.3f") << ").</p>\n";
+  os << "<p class=\"meta\">Runs: <code>" << escapeXml(data.dir) << "</code>. Time axes: seconds since the start of "
+     << "the recording's data (stamp " << fmt(data.t0, "%.3f") << ").</p>\n";
+  if (data.hasGroundTruth()) {
+    const Trajectory& gt = data.ground_truth;
+    os << "<p class=\"meta\">Ground truth: <code>" << escapeXml(data.gt_file) << "</code>, " << gt.size() << " poses, "
+       << fmt(gt.back().t - gt.front().t, "%.1f") << " s, " << fmt(pathLength(gt, gt.front().t, gt.back().t), "%.1f")
+       << " m, heading change " << fmt(data.gt_heading_change_deg, "%.1f") << " deg.</p>\n";
+  } else {
+    os << "<p class=\"meta\" id=\"no-ground-truth\">No ground truth (no groundtruth.tum, no --gt): the run's own "
+          "figures" << (data.gps.empty() ? "" : " and the comparison against the GPS") << ".</p>\n";
+  }
   os << "<p class=\"meta\">Calibration: "
      << (data.calibration_file.empty() ? std::string("none (no true extrinsic, no kappa threshold)")
                                        : "<code>" + escapeXml(data.calibration_file) + "</code>");
@@ -391,28 +404,59 @@ std::string renderReportHtml(const ReportData& data, const ReportOptions& option
   }
   if (data.kappa_threshold) os << ", kappa threshold " << svg::formatNumber(*data.kappa_threshold);
   os << ".</p>\n";
+  if (!data.gps.empty()) {
+    os << "<p class=\"meta\">GPS: topic <code>" << escapeXml(data.gps_topic) << "</code> of <code>"
+       << escapeXml(data.gps_bag) << "</code>, " << data.gps.size() << " fixes.</p>\n";
+  }
   for (const std::string& w : data.warnings) os << "<p class=\"warn\">Warning: " << escapeXml(w) << "</p>\n";
+  return os.str();
+}
 
-  os << figure("Metrics", metricsTable(data),
-               "The paper's Table 1 metrics: each estimate is re-expressed so that its first associated pose equals the "
-               "ground truth's (no other alignment); t (m) is the RMSE of the position error, t (%) = t (m) / path "
-               "length, R (rad) the RMSE of the attitude error, and the final error is at the last associated pose. ATE "
-               "after SE(3) Umeyama alignment (no scale); RPE over " +
-                   svg::formatNumber(options.eval.rpe_delta) + " m of ground-truth path (as <code>lion eval</code>).");
+std::string groundTruthFigures(const ReportData& data, const ReportOptions& options, double t0) {
+  std::string out;
+  out += figure("Metrics", metricsTable(data),
+                "The paper's Table 1 metrics: each estimate is re-expressed so that its first associated pose equals the "
+                "ground truth's (no other alignment); t (m) is the RMSE of the position error, t (%) = t (m) / path "
+                "length, R (rad) the RMSE of the attitude error, and the final error is at the last associated pose. ATE "
+                "after SE(3) Umeyama alignment (no scale); RPE over " +
+                    svg::formatNumber(options.eval.rpe_delta) +
+                    " m of ground-truth path (as <code>lion eval</code>). A <span class=\"flag\">~</span> marks a "
+                    "number that means little (hover it for why).");
+  out += figure("Position error over time (Fig. 5)", errorFigure(data, options, t0, false),
+                "Norm of the position error of each method against the ground truth (estimate re-expressed at its "
+                "first pose, as t (m)). Shaded: the stretches a method reported as degenerate (observability.csv), "
+                "in its colour. Methods drawn in order, each narrower and with its own dash pattern, so coinciding "
+                "curves stay visible.");
+  out += figure("Error per axis", axisErrorFigures(data, options, t0),
+                "p_est' - p_gt along the world x, y and z axes (estimate re-expressed at its first pose); degenerate "
+                "stretches shaded.");
+  out += figure("Attitude error over time (Fig. 6)", errorFigure(data, options, t0, true),
+                "Geodesic angle between the estimated and true attitude [rad] (as R (rad)); degenerate stretches "
+                "shaded.");
+  out += figure("x-y trajectories (Fig. 7)", trajectoryFigure(data, options, t0),
+                "Top view, equal axis scale. The ground truth dashed, each method re-expressed at its first pose; the "
+                "white circle is the start.");
+  out += figure("Lateral error along the path", lateralErrorFigure(data, options),
+                "The top view's error across the direction of travel, against the distance travelled, at a scale where "
+                "it shows (on a long straight run the top view is a thin strip).");
+  return out;
+}
+
+}  // namespace
+
+std::string renderReportHtml(const ReportData& data, const ReportOptions& options) {
+  const double t0 = data.t0;
+  std::ostringstream os;
+  os << pageHead(data, options);
+  if (data.hasGroundTruth()) os << groundTruthFigures(data, options, t0);
   const std::string switches = switchesTable(data, t0);
   if (!switches.empty()) {
     os << figure("Source switches", switches,
                  "Output-source switches of the supervisor (switches.csv): dotted vertical lines on the time plots, "
                  "circles on the x-y plot.");
   }
-  os << figure("Position error over time (Fig. 5)", errorFigure(data, options, t0, false),
-               "Norm of the position error of each method against the ground truth (estimate re-expressed at its "
-               "first pose, as t (m)).");
-  os << figure("Attitude error over time (Fig. 6)", errorFigure(data, options, t0, true),
-               "Geodesic angle between the estimated and true attitude [rad] (as R (rad)).");
-  os << figure("x-y trajectories (Fig. 7)", trajectoryFigure(data, options, t0),
-               "Top view, equal axis scale. The ground truth dashed, each method re-expressed at its first pose; the "
-               "white circle is the start.");
+  os << gpsSection(data, options);
+  os << runFigures(data, options, !data.hasGroundTruth());
   const std::string maps = mapFigures(data, options);
   if (!maps.empty()) {
     os << figure("Maps (top view)", maps,
@@ -421,18 +465,23 @@ std::string renderReportHtml(const ReportData& data, const ReportOptions& option
   }
   os << figure("Extrinsic calibration (Fig. 8)", extrinsicsFigures(data, options, t0),
                "Online estimate of the lidar-to-IMU translation (T_B_L) per keyframe, solid, against the true value from "
-               "the calibration, dashed.");
+               "the calibration, dashed (when there is one). A panel marked <b>fixed</b> shows an extrinsic that was "
+               "not estimated (constant).");
   os << figure("Observability (Figs. 9 and 10)", observabilityFigure(data, options, t0),
                "Top: kappa(A_tt) per scan, log scale, dashed line at the threshold above which LION reports low "
-               "observability; yellow circles mark the snapshots. Bottom: eigenvectors of A_tt (lidar frame) projected "
+               "observability, the stretches each method flagged degenerate shaded in its colour; yellow circles mark "
+               "the snapshots. Bottom: eigenvectors of A_tt (lidar frame) projected "
                "into the x-y plane, each drawn both ways with length eigenvalue / largest eigenvalue (red: smallest, the "
                "least observable direction; blue: largest); below each panel the lengths and the 3D components.");
-  os << "<section>\n<h2>lion eval output</h2>\n";
-  for (const ReportMethod& m : data.methods) {
-    os << "<details><summary>" << escapeXml(m.name) << " (<code>" << escapeXml(m.dir) << "</code>)</summary><pre>"
-       << escapeXml(formatEvalTable(m.eval)) << "</pre></details>\n";
+  if (data.hasGroundTruth()) {
+    os << "<section>\n<h2>lion eval output</h2>\n";
+    for (const ReportMethod& m : data.methods) {
+      os << "<details><summary>" << escapeXml(m.name) << " (<code>" << escapeXml(m.dir) << "</code>)</summary><pre>"
+         << escapeXml(formatEvalTable(m.eval)) << "</pre></details>\n";
+    }
+    os << "</section>\n";
   }
-  os << "</section>\n" << kScript << "</body>\n</html>\n";
+  os << kScript << "</body>\n</html>\n";
   return os.str();
 }
 

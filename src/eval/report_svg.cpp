@@ -210,6 +210,9 @@ void Plot::line(const std::string& name, const std::vector<double>& x, const std
 }
 
 void Plot::vline(double x, const Style& style, const std::string& tooltip) { vlines_.push_back({x, style, tooltip}); }
+void Plot::band(double x0, double x1, const Style& style, const std::string& tooltip) {
+  bands_.push_back({std::min(x0, x1), std::max(x0, x1), style, tooltip});
+}
 void Plot::hline(double y, const Style& style, const std::string& label) { hlines_.push_back({y, style, label}); }
 void Plot::marker(double x, double y, const Style& style, const std::string& tooltip) {
   markers_.push_back({x, y, style, tooltip});
@@ -334,6 +337,14 @@ std::string Plot::render() const {
   }
   if (!legend_.empty()) os << "\n";
   os << "<g clip-path=\"url(#" << id_ << "-clip)\" fill=\"none\">\n";
+  for (const Band& b : bands_) {
+    const double x0 = sx.map(b.x0), x1 = std::max(sx.map(b.x1), x0 + 1.0);  // at least a pixel wide
+    char op[16];
+    std::snprintf(op, sizeof(op), "%.3g", b.style.opacity);
+    os << "<rect class=\"band\" x=\"" << px(x0) << "\" y=\"" << T << "\" width=\"" << px(x1 - x0) << "\" height=\""
+       << px(bottom() - top()) << "\" fill=\"" << b.style.color << "\" fill-opacity=\"" << op << "\" stroke=\"none\">"
+       << titleElement(b.tooltip) << "</rect>\n";
+  }
   for (const Ref& h : hlines_) {
     os << "<line x1=\"" << L << "\" y1=\"" << px(sy.map(h.v)) << "\" x2=\"" << R << "\" y2=\"" << px(sy.map(h.v))
        << "\" " << strokeAttrs(h.style) << ">" << titleElement(h.label) << "</line>";

@@ -34,6 +34,7 @@ struct PositionTrackResult {
   double final_percent = 0.0;       ///< final_error / path_length * 100
   std::vector<double> errors;       ///< per pair [m]
   std::vector<double> distance;     ///< reference path length at each pair [m]
+  std::vector<double> t;            ///< reference stamp of each pair [s]
 };
 
 /// Throws EvalError when fewer than 2 pairs fall in the alignment distance or nothing overlaps.

@@ -73,6 +73,9 @@ class Plot {
   /// A curve; an empty `name` keeps it out of the legend. Non-finite points break it.
   void line(const std::string& name, const std::vector<double>& x, const std::vector<double>& y, const Style& style);
   void vline(double x, const Style& style, const std::string& tooltip);
+  /// A shaded vertical stretch [x0, x1] over the whole plot height (under the curves),
+  /// filled with style.color at style.opacity; class "band" in the SVG.
+  void band(double x0, double x1, const Style& style, const std::string& tooltip);
   void hline(double y, const Style& style, const std::string& label);
   void marker(double x, double y, const Style& style, const std::string& tooltip);
   /// A scatter of dots of diameter style.width (one SVG path: cheap for many points).
@@ -121,6 +124,11 @@ class Plot {
     Style style;
     std::string tooltip;
   };
+  struct Band {
+    double x0, x1;
+    Style style;
+    std::string tooltip;
+  };
   struct Label {
     double x, y;
     std::string text, color;
@@ -141,6 +149,7 @@ class Plot {
   std::vector<Curve> curves_;
   std::vector<Ref> vlines_, hlines_;
   std::vector<Scatter> scatters_;
+  std::vector<Band> bands_;
   std::vector<Marker> markers_;
   std::vector<Arrow> arrows_;
   std::vector<Label> labels_;
