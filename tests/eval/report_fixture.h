@@ -7,6 +7,8 @@
 //   alpha/                 the ground truth itself (zero error)
 //   broken/                odometry.tum malformed on line 3 (skipped with a warning)
 //   notes/                 no odometry.tum (not a method)
+// writeRunFixtureWithoutGroundTruth(): the same without groundtruth.tum and sim/, lion with
+// a health.csv (OK, OK, WARN, OK) - what a user's real runs look like.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -49,6 +51,20 @@ inline void writeReportFixture(const std::filesystem::path& dir) {
   std::ofstream(dir / "lion" / "extrinsics.csv") << "t,tx,ty,tz,qx,qy,qz,qw\n100.1,0.2,0,0,0,0,0,1\n150,0.2,0.09,0,0,0,0,1\n";
   std::ofstream(dir / "lion" / "switches.csv")
       << "t,from,to,reason\n100.000000000,none,lion,start\n160.000000000,lion,wio,lion: degenerate; kappa 12.5\n";
+}
+
+inline void writeRunFixtureWithoutGroundTruth(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  writeReportFixture(dir);
+  fs::remove(dir / "groundtruth.tum");
+  fs::remove_all(dir / "sim");
+  std::ofstream(dir / "lion" / "health.csv")
+      << "t,state,imu_rate,lidar_rate,wheel_rate,imu_max_gap,lidar_max_gap,imu_dropped,lidar_dropped,scans,"
+         "scans_without_lidar,kappa,frontend_ms,backend_ms,gicp_first_try,gicp_recovered,gicp_failed,reason\n"
+         "100.1,OK,200,10,0,0.005,0.1,0,0,1,0,nan,8.0,3.0,1,0,0,\n"
+         "120.0,OK,200,10,0,0.005,0.1,0,0,200,0,2,9.5,3.5,200,0,0,\n"
+         "130.0,WARN,200,10,0,0.005,0.1,0,0,300,0,12.5,12.5,4.0,300,0,0,low observability; kappa 12.5\n"
+         "190.0,OK,200,10,0,0.005,0.1,0,0,900,0,4,9.0,3.0,900,0,0,\n";
 }
 
 }  // namespace lion::testing

@@ -106,6 +106,20 @@ BrowserRun runChromium(const std::string& chromium, const fs::path& page, const 
   return run;
 }
 
+/// The DOM of `page` after its scripts ran (chromium --dump-dom), "" on failure.
+std::string dumpDom(const std::string& chromium, const fs::path& page, const fs::path& work) {
+  const fs::path out = work / "dom.html";
+  std::string cmd = chromium + (::geteuid() == 0 ? " --no-sandbox" : "") +
+                    " --headless --disable-gpu --no-first-run --disable-extensions --disable-crash-reporter"
+                    " --user-data-dir=" + (work / "profile-dom").string() + " --dump-dom file://" +
+                    fs::absolute(page).string() + " >" + out.string() + " 2>/dev/null";
+  cmd = "timeout -s KILL " + std::to_string(static_cast<int>(kTimeoutSeconds)) + " " + cmd;
+  if (std::system(cmd.c_str()) != 0) return "";
+  std::error_code ec;
+  fs::remove_all(work / "profile-dom", ec);
+  return readFile(out);
+}
+
 /// The lines of chromium's log that are page console messages or uncaught errors.
 std::string consoleLines(const std::string& log) {
   std::string out;
@@ -205,6 +219,40 @@ TEST_F(ReportBrowser, LoadsWithoutConsoleErrorsAndRendersTheFigures) {
   if (share >= 0.0) {
     EXPECT_GT(share, 0.01);
   }
+}
+
+// The report of real runs without ground truth (the run's own figures) renders as well,
+// and the page Chromium built holds every section (its DOM, dumped after the scripts ran).
+TEST_F(ReportBrowser, TheReportWithoutGroundTruthRenders) {
+  const fs::path runs = dir_ / "runs";
+  testing::writeRunFixtureWithoutGroundTruth(runs);
+  const ReportOptions options;
+  const fs::path page = runs / "report.html";
+  writeReportFile(page.string(), renderReportHtml(loadReportData(runs.string(), options), options));
+
+  const fs::path png = dir_ / "report.png";
+  const BrowserRun run = runChromium(chromium_, page, png, dir_);
+  ASSERT_FALSE(run.timed_out) << "chromium did not finish within " << kTimeoutSeconds << " s\n" << run.log;
+  EXPECT_TRUE(WIFEXITED(run.status) && WEXITSTATUS(run.status) == 0) << run.log;
+  EXPECT_EQ(consoleLines(run.log), "");
+  ASSERT_TRUE(fs::exists(png)) << run.log;
+  const PngInfo info = parsePng(readFile(png));
+  ASSERT_TRUE(info.valid);
+  EXPECT_GT(info.idat_bytes, 60000u);
+  const double share = contentShare(png, dir_);
+  if (share >= 0.0) {
+    EXPECT_GT(share, 0.01);
+  }
+
+  const std::string dom = dumpDom(chromium_, page, dir_);
+  ASSERT_FALSE(dom.empty()) << "chromium --dump-dom gave nothing";
+  for (const char* id : {"fig-top", "fig-side", "fig-speed", "fig-kappa", "fig-health", "fig-source", "fig-cost",
+                         "fig-extrinsics-0", "no-ground-truth"}) {
+    EXPECT_NE(dom.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+  }
+  EXPECT_NE(dom.find("class=\"band\""), std::string::npos);  // the degenerate stretch
+  EXPECT_NE(dom.find("class=\"readout\""), std::string::npos);  // added by the page's script: it ran
+  EXPECT_EQ(dom.find("id=\"fig-position-error\""), std::string::npos);
 }
 
 // The check above would see a broken page: a script error is reported on the log.

@@ -1,6 +1,8 @@
 // `lion report` end to end through the CLI: default and explicit output, and clear errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,9 +76,16 @@ TEST_F(CmdReport, ClearErrors) {
   EXPECT_NE(missing.status, 0);
   fs::create_directories(runs_ / "lion");
   writeTum((runs_ / "lion" / "odometry.tum").string(), testing::straightLine(20, 0.1, 1.0));
+  // Without ground truth: the run's own figures, no error.
   const CliResult no_gt = runCli("report " + runs_.string(), dir_);
-  EXPECT_NE(no_gt.status, 0);
-  EXPECT_NE(no_gt.err.find("groundtruth.tum"), std::string::npos) << no_gt.err;
+  EXPECT_EQ(no_gt.status, 0) << no_gt.err;
+  EXPECT_NE(readFile(runs_ / "report.html").find("id=\"no-ground-truth\""), std::string::npos);
+  fs::remove(runs_ / "report.html");
+  // A GPS topic asked for with a recording that has none.
+  const CliResult no_gps = runCli("report " + runs_.string() + " --bag " + (dir_ / "stderr.txt").string() +
+                                      " --gps-topic /fix", dir_);
+  EXPECT_NE(no_gps.status, 0);
+  EXPECT_NE(no_gps.err.find("GPS"), std::string::npos) << no_gps.err;
   EXPECT_FALSE(fs::exists(runs_ / "report.html"));
   writeTum((dir_ / "gt.tum").string(), testing::straightLine(20, 0.1, 1.0));
   const CliResult bad_out = runCli("report " + runs_.string() + " --gt " + (dir_ / "gt.tum").string() +
@@ -84,6 +93,47 @@ TEST_F(CmdReport, ClearErrors) {
                                    dir_);
   EXPECT_NE(bad_out.status, 0);
   EXPECT_NE(bad_out.err.find("cannot write"), std::string::npos) << bad_out.err;
+}
+
+/// The number in the first `<td class="gps-rmse">` of a page, nan when there is none.
+double gpsRmse(const std::string& html) {
+  const std::string key = "<td class=\"gps-rmse\">";
+  const std::size_t p = html.find(key);
+  return p == std::string::npos ? std::nan("") : std::atof(html.c_str() + p + key.size());
+}
+
+// A real run without ground truth: WIO on the Husky bag (IMU, wheel odometry, GPS), then
+// `lion report` finds the bag from run.txt and the NavSatFix topic by itself.
+TEST_F(CmdReport, HuskyRunAgainstTheGpsOfItsBag) {
+  const std::string bag = std::string(LION_SHARED_DIR) + "/data/husky_imu_wheel_gps/test1.bag";
+  if (!fs::exists(bag)) GTEST_SKIP() << "the Husky bag is not there (" << bag << "): ../shared is absent";
+  const std::string config = std::string(LION_SOURCE_DIR) + "/config/robots/husky-wio.yaml";
+  const CliResult run = runCli("run " + bag + " --method wio --config " + config + " --out " + (runs_ / "wio").string(),
+                               dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const CliResult r = runCli("report " + runs_.string(), dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = readFile(runs_ / "report.html");
+  EXPECT_NE(html.find("id=\"fig-gps-xy\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"fig-gps-error\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"fig-top\""), std::string::npos);
+  EXPECT_NE(html.find("topic <code>/fix</code>"), std::string::npos);
+  const double rmse = gpsRmse(html);
+  ASSERT_TRUE(std::isfinite(rmse)) << "no GPS RMSE on the page";
+  // As test_wio_husky (the same comparison in the library): 6.65 m measured over 345 m.
+  EXPECT_GT(rmse, 1.0);
+  EXPECT_LT(rmse, 0.025 * 345.0);
+
+  // The same with the recording and topic named.
+  const fs::path out = dir_ / "named.html";
+  const CliResult named =
+      runCli("report " + runs_.string() + " --bag " + bag + " --gps-topic /fix --out " + out.string(), dir_);
+  ASSERT_EQ(named.status, 0) << named.err;
+  EXPECT_NEAR(gpsRmse(readFile(out)), rmse, 1e-9);
+  // A topic that is not a NavSatFix is an error naming it.
+  const CliResult wrong = runCli("report " + runs_.string() + " --gps-topic /imu/data --out " + out.string(), dir_);
+  EXPECT_NE(wrong.status, 0);
+  EXPECT_NE(wrong.err.find("/imu/data"), std::string::npos) << wrong.err;
 }
 
 }  // namespace
