@@ -38,7 +38,7 @@ lion::cli::CommandRegistrar reg(70, [](CLI::App& app) {
                   "DIR/sim/calibration.yaml")
       ->check(CLI::ExistingFile);
   sub->add_option("--bag", opts->report.gps_bag,
-                  "Recording with a GPS track (sensor_msgs/NavSatFix, ROS 1 bag); default the bag of a method's run.txt")
+                  "Recording with a GPS track (sensor_msgs/NavSatFix; any recording lion run reads); default the bag of a method's run.txt")
       ->check(CLI::ExistingPath);
   sub->add_option("--gps-topic", opts->report.gps_topic,
                   "NavSatFix topic; default the recording's only NavSatFix topic (none: no GPS comparison)");

@@ -184,6 +184,21 @@ TwistWithCovarianceStampedMsg decodeTwistWithCovarianceStampedCdr(const std::vec
   });
 }
 
+NavSatFixMsg decodeNavSatFixCdr(const std::vector<std::uint8_t>& data) {
+  return decodeAs("sensor_msgs/msg/NavSatFix", data, [](CdrReader& r) {
+    NavSatFixMsg m;
+    m.header = readHeader(r);
+    m.status = r.i8();
+    m.service = r.u16();
+    m.latitude = r.f64();
+    m.longitude = r.f64();
+    m.altitude = r.f64();
+    readDoubles(r, m.position_covariance);
+    m.position_covariance_type = r.u8();
+    return m;
+  });
+}
+
 TfMessageMsg decodeTfMessageCdr(const std::vector<std::uint8_t>& data) {
   return decodeAs("tf2_msgs/msg/TFMessage", data, [](CdrReader& r) {
     TfMessageMsg m;
@@ -267,6 +282,19 @@ std::vector<std::uint8_t> encodeTwistStampedCdr(const TwistStampedMsg& m) {
   CdrWriter w;
   writeHeader(w, m.header);
   writeTwist(w, m.twist);
+  return w.take();
+}
+
+std::vector<std::uint8_t> encodeNavSatFixCdr(const NavSatFixMsg& m) {
+  CdrWriter w;
+  writeHeader(w, m.header);
+  w.i8(m.status);
+  w.u16(m.service);
+  w.f64(m.latitude);
+  w.f64(m.longitude);
+  w.f64(m.altitude);
+  writeDoubles(w, m.position_covariance);
+  w.u8(m.position_covariance_type);
   return w.take();
 }
 

@@ -41,6 +41,19 @@ const std::map<std::string, std::string>& messageTexts() {
        "float64[9] angular_velocity_covariance\n"
        "geometry_msgs/Vector3 linear_acceleration\n"
        "float64[9] linear_acceleration_covariance\n"},
+      {"sensor_msgs/NavSatStatus",
+       "int8 STATUS_NO_FIX = -1\nint8 STATUS_FIX = 0\nint8 STATUS_SBAS_FIX = 1\nint8 STATUS_GBAS_FIX = 2\n"
+       "int8 status\n"
+       "uint16 SERVICE_GPS = 1\nuint16 SERVICE_GLONASS = 2\nuint16 SERVICE_COMPASS = 4\nuint16 SERVICE_GALILEO = 8\n"
+       "uint16 service\n"},
+      {"sensor_msgs/NavSatFix",
+       "std_msgs/Header header\n"
+       "NavSatStatus status\n"
+       "float64 latitude\nfloat64 longitude\nfloat64 altitude\n"
+       "float64[9] position_covariance\n"
+       "uint8 COVARIANCE_TYPE_UNKNOWN = 0\nuint8 COVARIANCE_TYPE_APPROXIMATED = 1\n"
+       "uint8 COVARIANCE_TYPE_DIAGONAL_KNOWN = 2\nuint8 COVARIANCE_TYPE_KNOWN = 3\n"
+       "uint8 position_covariance_type\n"},
       {"sensor_msgs/PointField",
        "uint8 INT8    = 1\nuint8 UINT8   = 2\nuint8 INT16   = 3\nuint8 UINT16  = 4\n"
        "uint8 INT32   = 5\nuint8 UINT32  = 6\nuint8 FLOAT32 = 7\nuint8 FLOAT64 = 8\n"

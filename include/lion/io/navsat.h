@@ -1,5 +1,5 @@
 #pragma once
-/// GNSS fixes (sensor_msgs/NavSatFix) from a ROS1 bag, and their conversion to a local
+/// GNSS fixes (sensor_msgs/NavSatFix) from a recording, and their conversion to a local
 /// East-North-Up frame: WGS84 geodetic -> ECEF -> ENU at a reference fix.
 #include <string>
 #include <vector>
@@ -24,8 +24,9 @@ struct StampedPosition {
   Vec3 p = Vec3::Zero();          ///< [m]
 };
 
-/// All fixes on `topic`, in time order. Throws BagError (bag_reader.h) for a missing or
-/// unreadable bag, a topic that is absent or not sensor_msgs/NavSatFix.
+/// All fixes on `topic` of a recording (a ROS 1 bag, a rosbag2 directory, a bare .mcap or
+/// .db3: lion/io/recording.h), in time order. Throws BagError (bag_reader.h) for a missing
+/// or unreadable recording, a topic that is absent or not sensor_msgs/NavSatFix.
 std::vector<NavSatFix> readNavSatFixes(const std::string& bag_path, const std::string& topic = "/fix");
 
 /// WGS84 geodetic (degrees, metres) to Earth-centred Earth-fixed [m].

@@ -73,6 +73,15 @@ struct TransformStampedMsg {  ///< geometry_msgs/msg/TransformStamped
   Quat rotation = Quat::Identity();
 };
 
+struct NavSatFixMsg {  ///< sensor_msgs/msg/NavSatFix (its status a sensor_msgs/msg/NavSatStatus)
+  RosHeader header;
+  std::int8_t status = 0;     ///< -1 no fix, 0 fix, 1 SBAS, 2 GBAS
+  std::uint16_t service = 0;  ///< GPS 1, GLONASS 2, COMPASS 4, GALILEO 8
+  double latitude = 0.0, longitude = 0.0, altitude = 0.0;  ///< [deg], [deg], [m]
+  std::array<double, 9> position_covariance{};              ///< ENU [m^2], row major
+  std::uint8_t position_covariance_type = 0;
+};
+
 struct TfMessageMsg {  ///< tf2_msgs/msg/TFMessage
   std::vector<TransformStampedMsg> transforms;
 };
@@ -99,6 +108,7 @@ PoseStampedMsg decodePoseStampedCdr(const std::vector<std::uint8_t>& data);
 TwistStampedMsg decodeTwistStampedCdr(const std::vector<std::uint8_t>& data);
 TwistWithCovarianceStampedMsg decodeTwistWithCovarianceStampedCdr(const std::vector<std::uint8_t>& data);
 TfMessageMsg decodeTfMessageCdr(const std::vector<std::uint8_t>& data);
+NavSatFixMsg decodeNavSatFixCdr(const std::vector<std::uint8_t>& data);
 LivoxCustomMsg decodeLivoxCustomMsgCdr(const std::vector<std::uint8_t>& data);
 /// sensor_msgs/msg/PointCloud2; raw.stamp = header stamp (0 when the header stamp is 0).
 RawPointCloud decodePointCloud2Cdr(const std::vector<std::uint8_t>& data, RosHeader* header = nullptr);
@@ -112,6 +122,7 @@ std::vector<std::uint8_t> encodePoseStampedCdr(const PoseStampedMsg& msg);
 std::vector<std::uint8_t> encodeTwistStampedCdr(const TwistStampedMsg& msg);
 std::vector<std::uint8_t> encodeTwistWithCovarianceStampedCdr(const TwistWithCovarianceStampedMsg& msg);
 std::vector<std::uint8_t> encodeTfMessageCdr(const TfMessageMsg& msg);
+std::vector<std::uint8_t> encodeNavSatFixCdr(const NavSatFixMsg& msg);
 std::vector<std::uint8_t> encodeLivoxCustomMsgCdr(const LivoxCustomMsg& msg);
 std::vector<std::uint8_t> encodePointCloud2Cdr(const RawPointCloud& cloud, const RosHeader& header);
 
