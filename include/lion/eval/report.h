@@ -100,8 +100,8 @@ struct ReportOptions {
   /// DIR/sim/calibration.yaml when present.
   std::string calibration_file;
   /// The recording holding a GPS track (sensor_msgs/NavSatFix; any format openRecording
-  /// reads): "" = the bag of the first
-  /// method's run.txt, when that file exists. No GPS comparison when none is found.
+  /// reads): "" = the bag of the first method's run.txt, when that file exists. No GPS
+  /// comparison when none is found.
   std::string gps_bag;
   /// "" = the one NavSatFix topic of the recording (none when it has zero or several).
   std::string gps_topic;
