@@ -50,7 +50,9 @@ lion::cli::CommandRegistrar reg(40, [](CLI::App& app) {
   auto* sub = app.add_subcommand("align", "Align two point clouds (PLY/PCD) with GICP and print T_target_source");
   sub->add_option("TARGET", opts->target, "Target cloud (.ply or .pcd)")->required()->check(CLI::ExistingFile);
   sub->add_option("SOURCE", opts->source, "Source cloud (.ply or .pcd)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--voxel", opts->voxel, "Voxel size [m] (default: preprocess.voxel_size)")->check(lion::cli::finiteRange(0.01, 10.0));
+  sub->add_option("--voxel", opts->voxel, "Voxel size [m] (default: preprocess.voxel_size)")
+      ->default_str("")
+      ->check(lion::cli::finiteRange(0.01, 10.0));
   sub->add_option("--init", opts->init_file, "Initial T_target_source: a 4x4 matrix text file")->check(CLI::ExistingFile);
   sub->add_option("--config", opts->config_file, "YAML config (preprocess, gicp and lidar range sections)")
       ->check(CLI::ExistingFile);

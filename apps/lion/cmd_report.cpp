@@ -48,6 +48,7 @@ lion::cli::CommandRegistrar reg(70, [](CLI::App& app) {
       ->check(lion::cli::finitePositive());
   auto* kappa = sub->add_option("--kappa-threshold", opts->kappa_threshold,
                                 "Threshold line on the kappa plot (default: the calibration's)")
+                    ->default_str("")
                     ->check(lion::cli::finitePositive());
   sub->add_option("--out", opts->out, "Output HTML file; default DIR/report.html");
   sub->add_option("--max-points", opts->report.max_points, "Points per plotted curve (longer series are decimated)")

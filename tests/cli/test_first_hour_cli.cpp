@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,12 +24,7 @@ using Result = lion::test::CommandResult;
 Result run(const std::string& cmd) { return lion::test::runCommand(cmd + " 2>&1"); }
 std::string lion() { return std::string(LION_CLI); }
 
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string contents(const fs::path& p) { return lion::test::fileContents(p.string()); }
 
 std::vector<double> list(const YAML::Node& n) { return n.as<std::vector<double>>(); }
 
