@@ -39,7 +39,7 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/lion/version.h @
 # lion_module(NAME DEPS ...): sources are src/NAME/*.cpp, headers include/lion/NAME/.
 lion_module(core    DEPS Eigen3::Eigen)
 lion_module(config  DEPS lion_core yaml-cpp)
-lion_module(io      DEPS lion_core lion_config lion_ros_msgs PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::SQLITE3)
+lion_module(io      DEPS lion_core lion_config lion_ros_msgs PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::SQLITE3 ZLIB::ZLIB)
 lion_module(imu     DEPS lion_core lion_config)
 lion_module(lidar   DEPS lion_core lion_config TBB::tbb)
 lion_module(backend DEPS lion_core lion_config lion_imu Ceres::ceres)

@@ -25,6 +25,9 @@ find_package(roslz4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# MCAP's CRC-32 (the zlib polynomial) with Debian's zlib: its crc32_z is several times the
+# speed of a byte-wise table.
+find_package(ZLIB REQUIRED)
 # rosbag2's sqlite3 storage (.db3) is read and written with Debian's libsqlite3.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 add_library(lion_ros_msgs INTERFACE)

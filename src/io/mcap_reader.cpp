@@ -28,6 +28,7 @@ struct McapReader::Impl {
   std::map<std::uint16_t, McapChannel> channels;
   std::deque<McapMessage> pending;  ///< the messages of the last chunk not yet handed out
   std::vector<std::uint8_t> body;   ///< the current record's content
+  McapChunkDecoder decoder;         ///< chunk decompression, its buffer reused chunk after chunk
 
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const {
     throw McapError("mcap '" + path + "': " + what + " (at byte offset " + std::to_string(offset) + ")");
@@ -178,24 +179,26 @@ struct McapReader::Impl {
 
   /// The records of a chunk's decompressed bytes. `cut`: the chunk's end is missing, a
   /// record cut at its end ends the chunk (else it is corruption).
-  void readChunkRecords(const std::vector<std::uint8_t>& r, std::uint64_t chunk_offset, bool cut) {
+  void readChunkRecords(McapChunkBytes r, std::uint64_t chunk_offset, bool cut) {
     std::size_t at = 0;
-    while (at < r.size()) {
-      const std::string where = "chunk at byte offset " + std::to_string(chunk_offset) + ", record at byte " +
-                                std::to_string(at) + " of its records";
-      if (r.size() - at < kMcapRecordPrefix) {
+    while (at < r.size) {
+      const auto where = [&] {
+        return "chunk at byte offset " + std::to_string(chunk_offset) + ", record at byte " + std::to_string(at) +
+               " of its records";
+      };
+      if (r.size - at < kMcapRecordPrefix) {
         if (cut) return;
-        fail(chunk_offset, where + ": ends inside the record prefix (the chunk is corrupted)");
+        fail(chunk_offset, where() + ": ends inside the record prefix (the chunk is corrupted)");
       }
-      McapCursor prefix(r.data() + at, kMcapRecordPrefix);
+      McapCursor prefix(r.data + at, kMcapRecordPrefix);
       const std::uint8_t op = prefix.u8("opcode");
       const std::uint64_t len = prefix.u64("length");
-      if (len > r.size() - at - kMcapRecordPrefix) {
+      if (len > r.size - at - kMcapRecordPrefix) {
         if (cut) return;
-        fail(chunk_offset, where + " (" + mcapOpName(op) + ", " + std::to_string(len) +
+        fail(chunk_offset, where() + " (" + mcapOpName(op) + ", " + std::to_string(len) +
                                " bytes) overruns the chunk (the chunk is corrupted)");
       }
-      const std::uint8_t* p = r.data() + at + kMcapRecordPrefix;
+      const std::uint8_t* p = r.data + at + kMcapRecordPrefix;
       try {
         switch (op) {
           case kOpSchema: addSchema(parseMcapSchema(p, len), chunk_offset); break;
@@ -204,7 +207,7 @@ struct McapReader::Impl {
           default: ++report.unknown_records; break;  // a chunk holds only those three
         }
       } catch (const McapFormatError& e) {
-        fail(chunk_offset, where + " (" + mcapOpName(op) + "): " + e.what());
+        fail(chunk_offset, where() + " (" + mcapOpName(op) + "): " + e.what());
       }
       at += kMcapRecordPrefix + static_cast<std::size_t>(len);
     }
@@ -223,14 +226,14 @@ struct McapReader::Impl {
       failRecord(kOpChunk, offset, "records field of " + std::to_string(h.records_size) + " bytes overruns the record");
     }
     const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(h.records_size, have));
-    std::vector<std::uint8_t> records;
+    McapChunkBytes records;
     try {
-      records = decompressMcapChunk(h.compression, h.records, n, h.uncompressed_size, cut);
+      records = decoder.decompress(h.compression, h.records, n, h.uncompressed_size, cut);
     } catch (const McapFormatError& e) {
       failRecord(kOpChunk, offset, e.what());
     }
     if (!cut && h.uncompressed_crc != 0) {
-      const std::uint32_t crc = crc32Update(0, records.data(), records.size());
+      const std::uint32_t crc = crc32Update(0, records.data, records.size);
       if (crc != h.uncompressed_crc) {
         failRecord(kOpChunk, offset, "CRC mismatch of its uncompressed records (stored " + hex32(h.uncompressed_crc) +
                                          ", computed " + hex32(crc) + "): the chunk is corrupted");

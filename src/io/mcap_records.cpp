@@ -1,22 +1,13 @@
 // MCAP record parsing and CRC32 (see mcap_records.h).
 #include "mcap_records.h"
 
-#include <array>
 #include <cstdio>
 #include <cstring>
 
+#include <zlib.h>
+
 namespace lion::detail {
 namespace {
-
-std::array<std::uint32_t, 256> makeCrcTable() {
-  std::array<std::uint32_t, 256> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
 
 template <class T>
 T readLe(const std::uint8_t* p) {
@@ -59,10 +50,8 @@ std::string hex32(std::uint32_t v) {
 }
 
 std::uint32_t crc32Update(std::uint32_t crc, const std::uint8_t* data, std::size_t n) {
-  static const std::array<std::uint32_t, 256> table = makeCrcTable();
-  std::uint32_t c = ~crc;
-  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ data[i]) & 0xFFu] ^ (c >> 8);
-  return ~c;
+  if (n == 0) return crc;  // zlib answers 0 (its initial value) for a null buffer
+  return static_cast<std::uint32_t>(crc32_z(crc, data, n));
 }
 
 void McapCursor::need(std::uint64_t n, const char* field) const {

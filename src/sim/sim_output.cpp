@@ -76,9 +76,9 @@ SimBagFormat parseSimBagFormat(const std::string& name) {
 
 namespace {
 
-std::unique_ptr<SensorBagWriter> makeBagWriter(SimBagFormat format, const std::string& path) {
-  switch (format) {
-    case SimBagFormat::kRos1: return std::make_unique<BagWriter>(path);
+std::unique_ptr<SensorBagWriter> makeBagWriter(const SimOutputNames& names, const std::string& path) {
+  switch (names.format) {
+    case SimBagFormat::kRos1: return std::make_unique<BagWriter>(path, names.ros1_compression);
     case SimBagFormat::kMcap: return std::make_unique<Ros2BagWriter>(path, Rosbag2Storage::kMcap);
     case SimBagFormat::kSqlite3: return std::make_unique<Ros2BagWriter>(path, Rosbag2Storage::kSqlite3);
   }
@@ -125,7 +125,7 @@ SimOutputResult writeSimulation(Simulator& sim, const std::string& out_dir, cons
   std::ofstream tum(res.tum_path);
   if (!tum) throw std::runtime_error("cannot write '" + res.tum_path + "'");
   tum << "# ground truth: IMU body B in the odometry frame W (t tx ty tz qx qy qz qw)\n";
-  const std::unique_ptr<SensorBagWriter> writer = makeBagWriter(frames.format, res.bag_path);
+  const std::unique_ptr<SensorBagWriter> writer = makeBagWriter(frames, res.bag_path);
   SensorBagWriter& bag = *writer;
   bag.writeStaticTransform(sim.startTime(), sim.T_B_L(), frames.imu, frames.lidar);
   SimMessage msg;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "lion/config/lion_config.h"
+#include "lion/io/bag_writer.h"
 #include "lion/sim/simulator.h"
 
 namespace lion::sim {
@@ -28,6 +29,8 @@ SimBagFormat parseSimBagFormat(const std::string& name);
 /// Topic and frame names of the bag, and its format.
 struct SimOutputNames {
   SimBagFormat format = SimBagFormat::kRos1;
+  /// Chunk compression of a ros1 bag (other formats ignore it; their writer chooses).
+  BagCompression ros1_compression = BagCompression::kNone;
   std::string imu_topic = "/imu/data";
   std::string lidar_topic = "/velodyne_points";
   std::string wheel_topic = "/wheel/odom";
