@@ -29,6 +29,8 @@ struct McapReader::Impl {
   std::deque<McapMessage> pending;  ///< the messages of the last chunk not yet handed out
   std::vector<std::uint8_t> body;   ///< the current record's content
   McapChunkDecoder decoder;         ///< chunk decompression, its buffer reused chunk after chunk
+  std::map<std::uint64_t, std::set<std::uint16_t>> chunk_channels;  ///< chunk offset -> channels (Chunk Index)
+  std::set<std::uint16_t> wanted;   ///< skipChunksWithout's channels (empty: read every chunk)
 
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const {
     throw McapError("mcap '" + path + "': " + what + " (at byte offset " + std::to_string(offset) + ")");
@@ -127,7 +129,12 @@ struct McapReader::Impl {
             report.statistics = parseMcapStatistics(p, len);
             report.has_statistics = true;
             break;
-          case kOpChunkIndex: ++report.chunk_indexes; break;
+          case kOpChunkIndex: {
+            McapChunkIndexInfo ci = parseMcapChunkIndex(p, len);
+            chunk_channels[ci.chunk_start_offset] = std::move(ci.channels);
+            ++report.chunk_indexes;
+            break;
+          }
           default: break;  // indexes and summary offsets: the linear scan does not need them
         }
       } catch (const McapFormatError& e) {
@@ -244,9 +251,21 @@ struct McapReader::Impl {
     readChunkRecords(records, offset, cut);
   }
 
+  /// Whether the chunk at `offset` holds, by its Chunk Index, no wanted channel (and only
+  /// channels the summary defines).
+  bool skippable(std::uint64_t offset) const {
+    if (wanted.empty()) return false;
+    const auto it = chunk_channels.find(offset);
+    if (it == chunk_channels.end()) return false;
+    for (const std::uint16_t id : it->second) {
+      if (wanted.count(id) != 0 || channels.count(id) == 0) return false;
+    }
+    return true;
+  }
+
   void endOfData(std::uint64_t offset) {
     done = true;
-    if (report.has_statistics && report.statistics.message_count != report.messages + pending.size()) {
+    if (report.has_statistics && report.chunks_skipped == 0 && report.statistics.message_count != report.messages + pending.size()) {
       report.warnings.push_back("the Statistics record counts " + std::to_string(report.statistics.message_count) +
                                 " messages, the data section holds " + std::to_string(report.messages + pending.size()));
     }
@@ -283,6 +302,11 @@ struct McapReader::Impl {
     if (!header_seen && op != kOpHeader) fail(offset, "the first record is " + mcapOpName(op) + ", not a Header");
     const bool cut = len > room - kMcapRecordPrefix;
     if (cut && report.has_summary) failRecord(op, offset, std::to_string(len) + " bytes overrun the data section");
+    if (op == kOpChunk && !cut && skippable(offset)) {
+      pos = offset + kMcapRecordPrefix + len;
+      ++report.chunks_skipped;
+      return;
+    }
     const std::size_t available = static_cast<std::size_t>(cut ? room - kMcapRecordPrefix : len);
     body.resize(available);
     if (available > 0) readAt(offset + kMcapRecordPrefix, body.data(), available);
@@ -306,7 +330,7 @@ struct McapReader::Impl {
       } catch (const McapFormatError& e) {
         failRecord(op, offset, e.what());
       }
-      if (stored != 0) {
+      if (stored != 0 && report.chunks_skipped == 0) {  // skipped chunks are not in data_crc
         if (stored != data_crc) {
           failRecord(op, offset, "data section CRC mismatch (stored " + hex32(stored) + ", computed " + hex32(data_crc) +
                                      "): the data section is corrupted");
@@ -365,6 +389,8 @@ bool McapReader::next(McapMessage& out) {
   ++d.report.messages;
   return true;
 }
+
+void McapReader::skipChunksWithout(const std::set<std::uint16_t>& channels) { impl_->wanted = channels; }
 
 const McapReadReport& McapReader::report() const { return impl_->report; }
 const std::map<std::uint16_t, McapSchema>& McapReader::schemas() const { return impl_->schemas; }

@@ -165,6 +165,22 @@ McapStatistics parseMcapStatistics(const std::uint8_t* p, std::size_t n) {
   return s;
 }
 
+McapChunkIndexInfo parseMcapChunkIndex(const std::uint8_t* p, std::size_t n) {
+  McapCursor c(p, n);
+  McapChunkIndexInfo ci;
+  c.u64("message_start_time");
+  c.u64("message_end_time");
+  ci.chunk_start_offset = c.u64("chunk_start_offset");
+  c.u64("chunk_length");
+  const std::uint32_t len = c.u32("message_index_offsets");
+  McapCursor inner(c.take(len, "message_index_offsets"), len);
+  while (inner.left() > 0) {
+    ci.channels.insert(inner.u16("message_index_offsets"));
+    inner.u64("message_index_offsets");
+  }
+  return ci;
+}
+
 McapMetadata parseMcapMetadata(const std::uint8_t* p, std::size_t n) {
   McapCursor c(p, n);
   McapMetadata m;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -81,6 +82,12 @@ struct McapChunkHeader {
   std::size_t records_pos = 0;            ///< offset of the records in the record's content
 };
 
+/// What a Chunk Index record (summary section) says of one chunk.
+struct McapChunkIndexInfo {
+  std::uint64_t chunk_start_offset = 0;
+  std::set<std::uint16_t> channels;  ///< the channels with a Message Index: those the chunk holds
+};
+
 struct McapFooter {
   std::uint64_t summary_start = 0, summary_offset_start = 0;
   std::uint32_t summary_crc = 0;
@@ -97,6 +104,7 @@ McapMessage parseMcapMessage(const std::uint8_t* p, std::size_t n);
 /// caller checks against the bytes it has (a file cut inside the chunk has fewer).
 McapChunkHeader parseMcapChunkHeader(const std::uint8_t* p, std::size_t n);
 McapStatistics parseMcapStatistics(const std::uint8_t* p, std::size_t n);
+McapChunkIndexInfo parseMcapChunkIndex(const std::uint8_t* p, std::size_t n);
 McapMetadata parseMcapMetadata(const std::uint8_t* p, std::size_t n);
 /// Checks the attachment's CRC (when not 0); throws McapFormatError on a mismatch.
 McapAttachmentInfo parseMcapAttachment(const std::uint8_t* p, std::size_t n);

@@ -41,7 +41,15 @@ class McapRecording : public RecordingReader {
   RecordingFormat format() const override { return RecordingFormat::kMcap; }
   std::string describe() const override { return compressionNote(reader_->report()); }
   const std::vector<RecordingTopic>& topics() const override { return topics_; }
-  void selectTopics(const std::set<std::size_t>& topics) override { selected_ = topics; }
+  void selectTopics(const std::set<std::size_t>& topics) override {
+    selected_ = topics;
+    // Chunks holding none of the selected topics' channels are stepped over unread.
+    std::set<std::uint16_t> channels;
+    for (const auto& [id, topic] : channel_topic_) {
+      if (topics.count(topic) != 0) channels.insert(id);
+    }
+    reader_->skipChunksWithout(channels);  // empty (every topic, or none known): every chunk
+  }
 
   bool next(RecordedMessage& out) override {
     McapMessage m;

@@ -15,6 +15,8 @@
 #include "common/shared_data.h"
 #include "io_test_util.h"
 #include "lion/io/mcap_reader.h"
+#include "lion/io/mcap_writer.h"
+#include "lion/io/recording.h"
 #include "mcap_conformance_gen.h"
 #include "mcap_test_util.h"
 
@@ -375,6 +377,71 @@ TEST(McapReader, MessageOnAnUndefinedChannelIsAnError) {
   const std::string path = tempPath("nochannel.mcap");
   test::writeFile(path, w.finish());
   EXPECT_NE(errorOf(path).find("channel id 7, which no Channel record defines"), std::string::npos) << errorOf(path);
+}
+
+// skipChunksWithout: chunks whose Chunk Index lists only other channels are stepped over
+// unread; every message of the wanted channel still comes out, in order.
+TEST(McapReader, ChunksWithoutAWantedChannelAreSkippedUnread) {
+  const std::string path = tempPath("skip.mcap");
+  McapWriterOptions o;
+  o.chunk_size = 300;  // a few messages per chunk
+  std::vector<std::pair<std::uint16_t, Bytes>> written;
+  {
+    McapWriter w(path, o);
+    const std::uint16_t s = w.addSchema("std_msgs/msg/String", "ros2msg", "string data");
+    const std::uint16_t a = w.addChannel(s, "/a", "cdr"), b = w.addChannel(s, "/b", "cdr");
+    std::uint64_t t = 1000;
+    const auto put = [&](std::uint16_t ch, int n) {
+      for (int i = 0; i < n; ++i, ++t) {
+        Bytes d(40, static_cast<std::uint8_t>(t));
+        w.write(ch, static_cast<std::uint32_t>(t), t, t, d.data(), d.size());
+        written.emplace_back(ch, d);
+      }
+    };
+    put(a, 60);
+    put(b, 30);  // chunks of /b alone
+    put(a, 60);
+    w.close();
+  }
+  const auto readChannel = [&](const std::set<std::uint16_t>& wanted, std::uint16_t channel, McapReadReport& report) {
+    McapReader r(path);
+    r.skipChunksWithout(wanted);
+    std::vector<Bytes> got;
+    McapMessage m;
+    while (r.next(m)) {
+      if (m.channel_id == channel) got.push_back(m.data);
+    }
+    report = r.report();
+    return got;
+  };
+  std::vector<Bytes> want_b;
+  for (const auto& [ch, d] : written) {
+    if (ch == 2) want_b.push_back(d);
+  }
+  McapReadReport all, skipped;
+  EXPECT_EQ(readChannel({}, 2, all), want_b);
+  EXPECT_EQ(all.chunks_skipped, 0u);
+  EXPECT_TRUE(all.data_crc_checked);
+  EXPECT_EQ(readChannel({2}, 2, skipped), want_b);
+  EXPECT_GT(skipped.chunks_skipped, all.chunks / 2) << "chunks read " << skipped.chunks << " of " << all.chunks;
+  EXPECT_EQ(skipped.chunks + skipped.chunks_skipped, all.chunks);
+  EXPECT_FALSE(skipped.data_crc_checked);  // the skipped chunks' bytes were not read
+  EXPECT_TRUE(skipped.warnings.empty()) << skipped.warnings.front();
+  // Through the RecordingReader: selecting /b yields exactly its messages.
+  const auto rec = openRecording(path);
+  std::size_t b_topic = rec->topics().size();
+  for (std::size_t i = 0; i < rec->topics().size(); ++i) {
+    if (rec->topics()[i].name == "/b") b_topic = i;
+  }
+  ASSERT_LT(b_topic, rec->topics().size());
+  rec->selectTopics({b_topic});
+  std::vector<Bytes> got;
+  RecordedMessage m;
+  while (rec->next(m)) {
+    EXPECT_EQ(m.topic, b_topic);
+    got.push_back(m.data);
+  }
+  EXPECT_EQ(got, want_b);
 }
 
 // ---- the conformance files ------------------------------------------------------------

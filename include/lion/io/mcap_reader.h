@@ -15,6 +15,7 @@
 /// Not yet a MessageSource: `lion run` / `lion info` do not read MCAP yet (issue 19).
 #include <cstdint>
 #include <map>
+#include <set>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,7 @@ struct McapReadReport {
   std::size_t chunk_indexes = 0;     ///< Chunk Index records in the summary
   std::size_t messages = 0;          ///< yielded so far
   std::size_t chunks = 0;            ///< chunks read so far
+  std::size_t chunks_skipped = 0;    ///< stepped over unread (skipChunksWithout)
   std::size_t chunk_crcs_checked = 0;
   bool data_crc_checked = false;     ///< the Data End record's CRC was present and matched
   bool summary_crc_checked = false;  ///< the footer's summary CRC was present and matched
@@ -108,6 +110,12 @@ class McapReader {
   /// The next message in file order; false at the end of the data section, or at the cut
   /// of a truncated file (report().truncated). Throws McapError on a corrupted file.
   bool next(McapMessage& out);
+
+  /// Steps over, unread, every chunk the summary's Chunk Index lists with channels all
+  /// known and none of `channels` (no decompression, no CRC; the data section's CRC and the
+  /// Statistics message count are then not checked). Messages of other channels still come
+  /// out of the chunks read. An empty set (the default) reads every chunk. Before next().
+  void skipChunksWithout(const std::set<std::uint16_t>& channels);
 
   const McapReadReport& report() const;
   /// Schemas and channels known so far (from the summary, and the data section read so far).
