@@ -47,7 +47,15 @@ class McapRecording : public RecordingReader {
     return {true, static_cast<std::int64_t>(r.statistics.message_start_time),
             static_cast<std::int64_t>(r.statistics.message_end_time)};
   }
-  void selectTopics(const std::set<std::size_t>& topics) override { selected_ = topics; }
+  void selectTopics(const std::set<std::size_t>& topics) override {
+    selected_ = topics;
+    // Chunks holding none of the selected topics' channels are stepped over unread.
+    std::set<std::uint16_t> channels;
+    for (const auto& [id, topic] : channel_topic_) {
+      if (topics.count(topic) != 0) channels.insert(id);
+    }
+    reader_->skipChunksWithout(channels);  // empty (every topic, or none known): every chunk
+  }
 
   bool next(RecordedMessage& out) override {
     McapMessage m;
