@@ -81,6 +81,13 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
     }
     std::printf("\n");
   }
+  if (s.time_offset_online) {
+    std::printf("  time offset (online, t_imu = t_lidar + offset): %.2f ms", 1e3 * s.time_offset);
+    if (std::isfinite(s.time_offset_sigma)) std::printf(" +- %.2f ms", 1e3 * s.time_offset_sigma);
+    std::printf("\n");
+  } else if (s.time_offset != 0.0) {
+    std::printf("  time offset (fixed, extrinsics.time_offset): %.2f ms applied to the lidar stamps\n", 1e3 * s.time_offset);
+  }
   std::printf("  registration: %zu at the first try, %zu after a retry, %zu failed\n", s.gicp_first_try,
               s.gicp_recovered, s.gicp_failed);
   if (s.lidar_period > 0.0) {

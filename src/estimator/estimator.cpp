@@ -43,6 +43,7 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       wheel_aiding(c.wheel_factor, c.wheel.T_B_wheel.toPose(), c.wheel.speed_scale),
       long_baseline(c.long_baseline, c.lidar.rate, c.smoother.window),
       T_B_L(c.extrinsics.T_B_L.toPose()),
+      time_offset(c.extrinsics.time_offset),
       propagator(propagatorOptions(c)),
       monitor(c.health),
       health_log(kNumHealthEvents, LogLimiter(3, 10.0)) {
@@ -97,6 +98,10 @@ void Estimator::addImu(const ImuSample& input) {
 void Estimator::addLidar(const LidarScan& input) {
   Impl& d = *impl_;
   LidarScan scan = input;
+  // Into the IMU clock (t_imu = t_lidar_stamp + time_offset) before anything uses the stamp;
+  // the per-point times are relative to it.
+  const double time_offset_applied = d.time_offset;
+  if (time_offset_applied != 0.0) scan.stamp += time_offset_applied;
   d.checkPointTimes(scan);
   const bool valid = !scan.points.empty();
   const InputVerdict v = d.lidar_guard.check(scan.stamp, valid);
@@ -116,7 +121,7 @@ void Estimator::addLidar(const LidarScan& input) {
     return;  // LION without IMU: reported once, nothing to estimate
   }
   const double t_end = scanEndTime(scan);
-  d.pending_scans.push_back({std::move(scan), d.lidar_guard.stats().in_gap, t_end});
+  d.pending_scans.push_back({std::move(scan), d.lidar_guard.stats().in_gap, t_end, time_offset_applied});
   // Bound the queue: with no IMU coming, scans must not pile up.
   if (d.pending_scans.size() > 50) {
     if (d.scan_to_scan && d.imu.empty()) {
@@ -183,6 +188,9 @@ EstimatorSummary Estimator::summary() const {
   s.T_B_L_sigma = impl_->T_B_L_sigma;
   if (impl_->local_map) s.map_points = impl_->local_map->size();
   s.extrinsic_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_online;
+  s.time_offset_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_time_offset;
+  s.time_offset = impl_->time_offset;
+  s.time_offset_sigma = impl_->time_offset_sigma;
   s.health = impl_->monitor.totals();
   s.lidar_gaps = impl_->lidar_guard.stats().gaps;
   s.lidar_period = impl_->lidar_guard.stats().period;

@@ -37,6 +37,7 @@ struct ScanFrame {
   using Clock = std::chrono::steady_clock;
   const LidarScan* scan = nullptr;
   double t_end = 0.0;                     ///< the keyframe time
+  KeyframeClock clock;                    ///< the time offset applied to the scan, the gyro reading at t_end
   bool after_gap = false;                 ///< a lidar gap preceded the scan
   Clock::time_point t_start;              ///< for the front-end time
   // predict
@@ -82,6 +83,7 @@ struct Estimator::Impl {
     LidarScan scan;
     bool after_gap = false;              ///< a lidar gap preceded this scan
     double t_end = 0.0;                  ///< scanEndTime(scan), computed once (a pass over the points)
+    double time_offset_applied = 0.0;    ///< by which the stamp was shifted (extrinsics.time_offset or the estimate)
   };
   std::deque<PendingScan> pending_scans;  ///< waiting for IMU to cover their end time
   std::deque<WheelSample> wheel;         ///< recent accepted wheel samples (wheel factor, zero-velocity update)
@@ -107,6 +109,10 @@ struct Estimator::Impl {
   Mat6 last_kf_cov = Mat6::Identity() * 1e-6;
   Pose T_B_L;                            ///< current extrinsic estimate
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());  ///< latest extrinsic sigmas (KeyframeOutput)
+  /// The lidar-IMU time offset applied to each new scan's stamp: extrinsics.time_offset, or
+  /// with estimate_time_offset the latest estimate; its latest std (NaN: not computed).
+  double time_offset = 0.0;
+  double time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
   GyroLidarCheck gyro_check;             ///< does the gyroscope turn as the lidar does?
   double accel_scale = 0.0;              ///< readings -> m/s^2 (imu.accel_unit; 0: auto, not decided yet)
   std::size_t consecutive_lidar_failures = 0;
@@ -135,8 +141,10 @@ struct Estimator::Impl {
   void processReadyScans(bool flush);
   /// LION with a keyframe: the newest scan is more than the bridge lag ahead of the IMU.
   bool imuBehindLidar() const;
-  void processScan(const LidarScan& scan, double t_end, bool after_gap);
-  void startFirstKeyframe(const LidarScan& scan, double t_end);
+  void processScan(const LidarScan& scan, double t_end, bool after_gap, double time_offset_applied);
+  void startFirstKeyframe(const LidarScan& scan, double t_end, const KeyframeClock& clock);
+  /// The scan's clock for the smoother: the offset applied, the gyroscope at t.
+  KeyframeClock keyframeClock(double t, double time_offset_applied) const;
   void predict(ScanFrame& f);
   void preprocess(ScanFrame& f) const;
   void measureLidar(ScanFrame& f);
@@ -157,7 +165,7 @@ struct Estimator::Impl {
   void emitKeyframe(const ScanFrame& f);
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).
-  void startWindow(const NavState& x, const ImuBias& bias);
+  void startWindow(const NavState& x, const ImuBias& bias, const KeyframeClock& clock = {});
   /// The keyframe's motion and dead-reckoning checks (HealthMonitor): the health event
   /// they raise, if any (kDeadReckoning, kImplausibleMotion), with its detail.
   bool checkRunHealth(double t, bool lidar_used, const Vec3& v_W);

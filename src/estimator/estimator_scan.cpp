@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "estimator_impl.h"
+#include "lion/backend/lidar_time_offset_factor.h"
 #include "lion/lidar/observability.h"
 
 namespace lion {
@@ -54,6 +55,7 @@ void Estimator::Impl::processReadyScans(bool flush) {
     const LidarScan& scan = pending_scans.front().scan;
     const bool after_gap = pending_scans.front().after_gap;
     const double t_end = pending_scans.front().t_end;
+    const double time_offset_applied = pending_scans.front().time_offset_applied;
     if (scan_to_scan && scan_to_scan->withoutImu()) {
       processScanToScan(scan, t_end);
     } else if (!initialized) {
@@ -65,7 +67,7 @@ void Estimator::Impl::processReadyScans(bool flush) {
     } else if (imu.latestTime() >= t_end || (flush && imu.latestTime() > scan.stamp) || imuBehindLidar()) {
       // At the end of data the last scan is processed with the IMU held over its last part.
       if (method == EstimatorMethod::kLion) {
-        processScan(scan, t_end, after_gap);
+        processScan(scan, t_end, after_gap, time_offset_applied);
       } else {
         processScanToScan(scan, t_end);
       }
@@ -84,15 +86,16 @@ bool Estimator::Impl::imuBehindLidar() const {
          pending_scans.back().scan.stamp - imu.latestTime() > kImuBridgeLag;
 }
 
-void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool after_gap) {
+void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool after_gap, double time_offset_applied) {
   if (!have_keyframe) {
-    startFirstKeyframe(scan, t_end);
+    startFirstKeyframe(scan, t_end, keyframeClock(t_end, time_offset_applied));
     return;
   }
   ScanFrame f;
   f.t_start = Clock::now();
   f.scan = &scan;
   f.t_end = t_end;
+  f.clock = keyframeClock(t_end, time_offset_applied);
   f.after_gap = after_gap;
   predict(f);
   preprocess(f);
@@ -107,7 +110,24 @@ void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool afte
   emitKeyframe(f);
 }
 
-void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
+KeyframeClock Estimator::Impl::keyframeClock(double t, double time_offset_applied) const {
+  KeyframeClock c;
+  c.time_offset_applied = time_offset_applied;
+  if (!config.extrinsics.estimate_time_offset || imu.empty()) return c;
+  // The gyroscope at t, interpolated between the samples around it (held at the ends).
+  const auto& s = imu.samples();
+  const auto after = std::lower_bound(s.begin(), s.end(), t, [](const ImuSample& a, double x) { return a.t < x; });
+  if (after == s.begin() || after == s.end()) {
+    c.gyro_B = (after == s.end() ? s.back() : s.front()).omega_B;
+    return c;
+  }
+  const ImuSample& a = *(after - 1);
+  const double w = (after->t > a.t) ? (t - a.t) / (after->t - a.t) : 0.0;
+  c.gyro_B = (1.0 - w) * a.omega_B + w * after->omega_B;
+  return c;
+}
+
+void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end, const KeyframeClock& clock) {
   // Propagate the initial state to the scan end and start the window.
   PoseTrack track;
   const Preintegration pre = preintegrate(imu, imu_noise, init.state, init.bias, g_W, init.t, t_end, track);
@@ -115,7 +135,7 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
   x0.t = t_end;
   const RangeLimits range{config.lidar.min_range, config.lidar.max_range};
   PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
-  startWindow(x0, init.bias);
+  startWindow(x0, init.bias, clock);
   prev_cloud = pp.cloud;
   if (hasPoints(pp.cloud)) addKeyframeCloud(t_end, *pp.cloud, x0.T_W_B * T_B_L);
   if (hasPoints(pp.cloud)) long_baseline.add(t_end, pp.cloud);
@@ -123,7 +143,11 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
   have_keyframe = true;
   ++summary.keyframes;
   restartOutput(last_kf.state, last_kf.bias, last_kf_cov);
-  if (callbacks.on_keyframe) callbacks.on_keyframe({t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, false});
+  if (callbacks.on_keyframe) {
+    KeyframeOutput k{t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, false};
+    k.time_offset = time_offset;
+    callbacks.on_keyframe(k);
+  }
   updateHealth(t_end, HealthState::kOk, HealthEvent::kNone);
 }
 
@@ -284,7 +308,7 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
   // Scan-to-map: the lidar factor ties the keyframe to the map instead of the previous keyframe.
   const auto& lidar_prev = f.map_measurement ? std::optional<LidarMeasurement>() : f.lidar.measurement;
   const SmootherResult res =
-      smoother->addKeyframe(f.t_end, *f.pre, lidar_prev, f.wheel.velocity, f.links, f.map_measurement);
+      smoother->addKeyframe(f.t_end, *f.pre, lidar_prev, f.wheel.velocity, f.links, f.map_measurement, f.clock);
   summary.long_baseline_factors += static_cast<std::size_t>(res.links_added);
   summary.long_baseline_rejected += static_cast<std::size_t>(res.links_ignored);
   f.backend_ms = msSince(t_back);
@@ -301,6 +325,10 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
     T_B_L = res.T_B_L;
     if (res.extrinsic_covariance_valid) T_B_L_sigma = res.extrinsic_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
     if (res.covariance_valid) last_kf_cov = res.covariance;
+    if (config.extrinsics.estimate_time_offset) {
+      time_offset = res.time_offset;  // applied to the scans from now on
+      if (res.time_offset_sigma_valid) time_offset_sigma = res.time_offset_sigma;
+    }
     return true;
   }
   // Divergence or a rejected keyframe: restart the window from the IMU prediction.
@@ -312,7 +340,12 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
   NavState x = f.predicted;
   x.t = f.t_end;
   if (x.v_W.norm() > max_speed) x.v_W.setZero();
-  startWindow(x, last_kf.bias);
+  startWindow(x, last_kf.bias, f.clock);
+  if (config.extrinsics.estimate_time_offset) {
+    spdlog::warn("the time offset restarts from its prior (extrinsics.time_offset)");
+    time_offset = smoother->timeOffset();
+    time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
+  }
   if (config.extrinsics.estimate_online) {
     spdlog::warn("the online extrinsic restarts from its prior (extrinsics.T_B_L)");
     T_B_L = smoother->extrinsic();
@@ -416,7 +449,13 @@ void Estimator::Impl::updateMap(const ScanFrame& f) {
   // prediction drifted to: it does not go into the map (unless the map is empty).
   const bool placed_by_lidar = f.lidar.measurement.has_value();
   if (local_map && !placed_by_lidar && !local_map->empty()) return;
-  addKeyframeCloud(f.t_end, *f.cloud, last_kf.state.T_W_B * T_B_L);
+  Pose T_W_B = last_kf.state.T_W_B;
+  if (config.extrinsics.estimate_time_offset) {
+    // The scan was taken at t_end + (estimate - offset applied): the body there.
+    T_W_B = bodyPoseAfter(T_W_B, last_kf.state.v_W, f.clock.gyro_B - last_kf.bias.gyro,
+                          time_offset - f.clock.time_offset_applied);
+  }
+  addKeyframeCloud(f.t_end, *f.cloud, T_W_B * T_B_L);
 }
 
 void Estimator::Impl::addKeyframeCloud(double t, const PreprocessedCloud& cloud, const Pose& T_W_L) {
@@ -437,12 +476,12 @@ void Estimator::Impl::emitKeyframe(const ScanFrame& f) {
   if (callbacks.on_observability) callbacks.on_observability(f.obs);
   if (callbacks.on_keyframe) {
     callbacks.on_keyframe({f.t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L,
-                           f.lidar.measurement.has_value(), f.standstill, T_B_L_sigma});
+                           f.lidar.measurement.has_value(), f.standstill, T_B_L_sigma, time_offset, time_offset_sigma});
   }
 }
 
-void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias) {
-  smoother->initialize(x, bias);
+void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias, const KeyframeClock& clock) {
+  smoother->initialize(x, bias, {}, clock);
   wheel_aiding.reset();
   long_baseline.clear();
   if (local_map && !local_map->empty()) {  // a restarted window is not tied to the old map

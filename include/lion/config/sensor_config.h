@@ -126,6 +126,10 @@ struct ExtrinsicsConfig : cfg::Section {
   double prior_sigma_translation = 0.2;
   double prior_sigma_rotation = 0.0873;
   double covariance_interval = 1.0;
+  // The lidar clock against the IMU's: t_imu = t_lidar_stamp + time_offset.
+  bool estimate_time_offset = false;
+  double time_offset = 0.0;
+  double time_offset_sigma = 0.02;
 
   template <class V>
   void visit(V& v) {
@@ -139,6 +143,14 @@ struct ExtrinsicsConfig : cfg::Section {
     v("prior_sigma_rotation", prior_sigma_rotation, cfg::positive(), "prior std of the online extrinsic's rotation [rad]");
     v("covariance_interval", covariance_interval, cfg::nonNegative(),
       "with estimate_online: period of the extrinsic's marginal covariance (extrinsics.csv, run summary); 0: never [s]");
+    v("estimate_time_offset", estimate_time_offset, cfg::any(),
+      "estimate the lidar-IMU time offset in the smoother, with a prior at time_offset (off: time_offset is applied "
+      "as it is)");
+    v("time_offset", time_offset, cfg::range(-0.5, 0.5),
+      "lidar clock against the IMU's: t_imu = t_lidar_stamp + time_offset; positive when the lidar stamps lead (are "
+      "earlier than) the IMU clock, negative when they lag it, e.g. -0.005 for stamps taken 5 ms late on receipt; "
+      "every scan stamp is shifted by it (the prior with estimate_time_offset) [s]");
+    v("time_offset_sigma", time_offset_sigma, cfg::positive(), "prior std of the estimated time offset [s]");
   }
 };
 

@@ -67,6 +67,10 @@ struct EstimatorSummary {
   Pose T_B_L = Pose::Identity();    ///< the final extrinsic estimate
   /// Its sigmas [rotation rad; translation m] (KeyframeOutput::T_B_L_sigma; NaN: unknown).
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+  bool time_offset_online = false;  ///< LION estimated the time offset (extrinsics.estimate_time_offset)
+  /// The final time offset (t_imu = t_lidar_stamp + time_offset) [s] and its std (NaN: unknown).
+  double time_offset = 0.0;
+  double time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Estimator {
