@@ -142,7 +142,8 @@ struct ExtrinsicsConfig : cfg::Section {
     v("prior_sigma_translation", prior_sigma_translation, cfg::positive(), "prior std of the online extrinsic's translation [m]");
     v("prior_sigma_rotation", prior_sigma_rotation, cfg::positive(), "prior std of the online extrinsic's rotation [rad]");
     v("covariance_interval", covariance_interval, cfg::nonNegative(),
-      "with estimate_online: period of the extrinsic's marginal covariance (extrinsics.csv, run summary); 0: never [s]");
+      "with estimate_online / estimate_time_offset: period of the extrinsic's and the time offset's marginal "
+      "covariance (extrinsics.csv, run summary); 0: never [s]");
     v("estimate_time_offset", estimate_time_offset, cfg::any(),
       "estimate the lidar-IMU time offset in the smoother, with a prior at time_offset (off: time_offset is applied "
       "as it is)");
