@@ -40,6 +40,18 @@ TEST(Config, OnlineExtrinsicNeedsTheScanToScanFrontEnd) {
   EXPECT_NO_THROW(loadConfigString("extrinsics: {estimate_online: true}\nfrontend: {registration: scan-to-scan}\n"));
 }
 
+TEST(Config, TimeOffsetKeys) {
+  const LionConfig d;
+  EXPECT_FALSE(d.extrinsics.estimate_time_offset);
+  EXPECT_EQ(d.extrinsics.time_offset, 0.0);
+  const LionConfig c = loadConfigString("extrinsics: {estimate_time_offset: true, time_offset: -0.02, time_offset_sigma: 0.01}\n");
+  EXPECT_TRUE(c.extrinsics.estimate_time_offset);
+  EXPECT_DOUBLE_EQ(c.extrinsics.time_offset, -0.02);
+  EXPECT_DOUBLE_EQ(c.extrinsics.time_offset_sigma, 0.01);
+  EXPECT_THROW(loadConfigString("extrinsics: {time_offset: 0.8}\n"), ConfigError);
+  EXPECT_THROW(loadConfigString("extrinsics: {time_offset_sigma: 0}\n"), ConfigError);
+}
+
 TEST(Config, ReadsTheDocumentedKeys) {
   const LionConfig c = loadConfigString(R"(
 imu:   {topic: /imu/data, accel_noise_density: 0.003, gyro_noise_density: 0.0002, accel_random_walk: 1.0e-4, gyro_random_walk: 1.0e-5, gravity: 9.80}
