@@ -1,6 +1,5 @@
 // lion run BAG [--config FILE] [--method lion|scan-to-scan|wio|hero] --out DIR [--force] [--map FILE]
 #include <spdlog/spdlog.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,11 +10,12 @@
 
 #include "cli_checks.h"
 #include "command.h"
+#include "extrinsic_report.h"
+#include "extrinsic_source.h"
 #include "interrupt.h"
 #include "lion/config/lion_config.h"
 #include "lion/estimator/run_verdict.h"
 #include "lion/io/bag_reader.h"
-#include "lion/io/static_tf.h"
 #include "lion/io/point_cloud_file.h"
 #include "lion/lidar/voxel_map_accumulator.h"
 #include "lion/pipeline/factory.h"
@@ -48,7 +48,8 @@ void writeMap(const std::string& path, const lion::VoxelMapAccumulator& map) {
   lion::writePointCloudFile(path, cloud, ply ? lion::PointCloudFileFormat::kPlyBinary : lion::PointCloudFileFormat::kPcdBinary);
 }
 
-void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double wall) {
+void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double wall,
+                           const lion::ExtrinsicsConfig& extrinsics) {
   std::printf("  data: %.1f s, %zu IMU samples, %zu scans\n", span, s.imu_samples, s.scans);
   std::printf("  keyframes: %zu (%zu without a lidar factor, %zu standing still), odometry outputs: %zu\n", s.keyframes,
               s.scans_without_lidar_factor, s.scans_standstill, s.odometry_outputs);
@@ -72,14 +73,8 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
   std::printf("  time: %.2f s wall (%.1fx real time); front-end %.2f ms/scan, back-end %.2f ms/scan\n", wall,
               wall > 0 ? span / wall : 0.0, s.mean_frontend_ms, s.mean_backend_ms);
   if (s.extrinsic_online) {
-    const lion::Vec3 t = s.T_B_L.translation();
-    const lion::Vec6& sg = s.T_B_L_sigma;
-    std::printf("  extrinsic T_B_L (online): translation (%.4f, %.4f, %.4f) m", t.x(), t.y(), t.z());
-    if (sg.allFinite()) {
-      std::printf(" +- (%.4f, %.4f, %.4f) m, rotation +- (%.2f, %.2f, %.2f) deg", sg(3), sg(4), sg(5),
-                  sg(0) * 180.0 / M_PI, sg(1) * 180.0 / M_PI, sg(2) * 180.0 / M_PI);
-    }
-    std::printf("\n");
+    const lion::Pose configured = extrinsics.T_B_L.toPose();
+    lion::cli::printExtrinsicReport(s, extrinsics, lion::judgeExtrinsic(configured, s.T_B_L, s.T_B_L_sigma, extrinsics));
   }
   std::printf("  registration: %zu at the first try, %zu after a retry, %zu failed\n", s.gicp_first_try,
               s.gicp_recovered, s.gicp_failed);
@@ -181,35 +176,10 @@ std::string interruption(const lion::FeedResult& fed) {
   return by + buf;
 }
 
-/// Whether the config file writes extrinsics.T_B_L itself.
-bool configSetsExtrinsic(const std::string& file) {
-  if (file.empty()) return false;
-  const YAML::Node root = YAML::LoadFile(file);
-  return root.IsMap() && root["extrinsics"] && root["extrinsics"].IsMap() && root["extrinsics"]["T_B_L"];
-}
-
-/// T_B_L from the config or the recording's /tf_static (extrinsics.from_tf), printed.
-void resolveExtrinsic(const RunOptions& o, lion::LionConfig& config) {
-  lion::StaticExtrinsic tf;
-  try {
-    tf = lion::readStaticExtrinsic(o.bag, config.imu.topic, config.lidar.topic);
-  } catch (const lion::BagError& e) {
-    tf.why_not = e.what();
-  }
-  const lion::ExtrinsicChoice c = lion::chooseExtrinsic(config, configSetsExtrinsic(o.config_file), tf);
-  config.extrinsics.T_B_L = lion::PoseConfig::fromPose(c.T_B_L);
-  spdlog::info("extrinsic T_B_L from {}: {}", c.source, lion::describeExtrinsic(c.T_B_L));
-  if (!c.warning.empty()) spdlog::warn("{}", c.warning);
-  if (!tf.found && config.extrinsics.from_tf && c.source != "config file") {
-    spdlog::warn("no extrinsic in the recording ({}): T_B_L is the identity; set extrinsics.T_B_L in a config file "
-                 "if the lidar is not at the IMU", tf.why_not);
-  }
-}
-
 void run(const RunOptions& o) {
   lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   const lion::PipelineMethod method = lion::parsePipelineMethod(o.method);
-  resolveExtrinsic(o, config);
+  lion::cli::resolveExtrinsic(o.bag, o.config_file, config);
   lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));
   checkSensors(reader, method, config);
   if (!o.map_file.empty() && method != lion::PipelineMethod::kLion && method != lion::PipelineMethod::kHero) {
@@ -217,7 +187,7 @@ void run(const RunOptions& o) {
   }
   lion::cli::Interrupt interrupt;  // from here on SIGINT / SIGTERM finish the run
   lion::cli::RunDirectory out_dir(o.out, o.force);
-  lion::cli::RunWriter writer(o.out, method);
+  lion::cli::RunWriter writer(o.out, method, config.extrinsics);
   out_dir.begin(manifest(o, writer));
   lion::PipelineSinks sinks = writer.sinks();
   std::optional<lion::VoxelMapAccumulator> map;
@@ -247,7 +217,7 @@ void run(const RunOptions& o) {
   const double span = fed.all.span(), wall = fed.wall_seconds;
   std::printf("lion run (%s) on %s (%s)\n", methodLabel(s).c_str(), o.bag.c_str(),
               reader.recording().describe().c_str());
-  if (s.estimator) printEstimatorSummary(*s.estimator, span, wall);
+  if (s.estimator) printEstimatorSummary(*s.estimator, span, wall, config.extrinsics);
   if (s.wio) printWioSummary(s, span, wall);
   if (s.supervisor) printSupervisorSummary(s);
   std::printf("  outputs in %s: %s\n", o.out.c_str(), writer.fileList().c_str());

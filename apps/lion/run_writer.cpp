@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "lion/estimator/extrinsic_verdict.h"
 #include "lion/io/tum.h"
 
 namespace lion::cli {
@@ -27,7 +28,8 @@ const char* odometryRate(PipelineMethod method) {
 }
 }  // namespace
 
-RunWriter::RunWriter(const std::string& dir, PipelineMethod method) : dir_(dir), method_(method) {
+RunWriter::RunWriter(const std::string& dir, PipelineMethod method, const ExtrinsicsConfig& extrinsics)
+    : dir_(dir), method_(method), extrinsics_config_(extrinsics) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
@@ -38,7 +40,8 @@ RunWriter::RunWriter(const std::string& dir, PipelineMethod method) : dir_(dir),
   observability_ = open("observability.csv",
                         "t,kappa,lambda_min,lambda_mid,lambda_max,"
                         "e_min_x,e_min_y,e_min_z,e_mid_x,e_mid_y,e_mid_z,e_max_x,e_max_y,e_max_z,kappa_schur,degenerate,kappa_scan,kappa_map");
-  extrinsics_ = open("extrinsics.csv", "t,tx,ty,tz,qx,qy,qz,qw,sigma_rx,sigma_ry,sigma_rz,sigma_tx,sigma_ty,sigma_tz");
+  extrinsics_ = open("extrinsics.csv", "t,tx,ty,tz,qx,qy,qz,qw,sigma_rx,sigma_ry,sigma_rz,sigma_tx,sigma_ty,sigma_tz,"
+                     "observed_rx,observed_ry,observed_rz,observed_tx,observed_ty,observed_tz");
   states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used,standstill");
   health_ = open("health.csv",
                  "t,state,imu_rate,lidar_rate,wheel_rate,imu_max_gap,lidar_max_gap,imu_dropped,lidar_dropped,"
@@ -64,7 +67,11 @@ void RunWriter::keyframe(const KeyframeOutput& k) {
   const Vec6& sg = k.T_B_L_sigma;  // nan while the extrinsic is fixed or not yet computed
   std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g", k.t, p.x(),
                 p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), sg(0), sg(1), sg(2), sg(3), sg(4), sg(5));
-  extrinsics_.line(buf);
+  // The estimate the estimator uses (every axis); observed_*: the verdict of each axis.
+  const ExtrinsicVerdict verdict = judgeExtrinsic(k.T_B_L, k.T_B_L, sg, extrinsics_config_);
+  std::string line = buf;
+  for (bool o : verdict.observed) line += o ? ",1" : ",0";
+  extrinsics_.line(line);
   const Vec3& ba = k.bias.acc;
   const Vec3& bg = k.bias.gyro;
   std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d", k.t, k.v_W.x(), k.v_W.y(),

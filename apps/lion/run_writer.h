@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lion/config/sensor_config.h"
 #include "lion/core/types.h"
 #include "lion/estimator/outputs.h"
 #include "lion/pipeline/pipeline.h"
@@ -17,8 +18,9 @@ namespace lion::cli {
 class RunWriter {
  public:
   /// Creates DIR (and parents) and opens the files of what the method emits
-  /// (emitsKeyframes, emitsSwitches); throws std::runtime_error.
-  RunWriter(const std::string& dir, PipelineMethod method);
+  /// (emitsKeyframes, emitsSwitches); throws std::runtime_error. extrinsics: the prior
+  /// sigmas behind extrinsics.csv's observed_* columns (judgeExtrinsic, 1: observed).
+  RunWriter(const std::string& dir, PipelineMethod method, const ExtrinsicsConfig& extrinsics = {});
   /// Sinks that write every output of a pipeline to these files.
   PipelineSinks sinks();
   /// The files written, for the run summary.
@@ -40,6 +42,7 @@ class RunWriter {
   LineFile open(const std::string& name, const std::string& header);
   std::string dir_;
   PipelineMethod method_;
+  ExtrinsicsConfig extrinsics_config_;
   LineFile odometry_, keyframes_, observability_, extrinsics_, states_, health_, switches_;
   std::size_t odometry_lines_ = 0;
 };

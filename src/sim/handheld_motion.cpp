@@ -50,6 +50,17 @@ Tremor makeTremor(Rng& rng) {
   return tr;
 }
 
+/// The calibration wave (HandheldConfig::wave_*): roll, pitch, yaw [rad] and height [m] at time t.
+struct Wave {
+  double roll = 0.0, pitch = 0.0, yaw = 0.0, height = 0.0;
+};
+
+Wave calibrationWave(const HandheldConfig& h, double t) {
+  const double w = 2.0 * kPi / h.wave_period;
+  return {h.wave_roll * std::sin(w * t), h.wave_pitch * std::sin(w * t / 1.37 + 1.0),
+          h.wave_yaw * std::sin(w * t / 0.71 + 2.0), h.wave_height * std::sin(w * t / 1.19 + 3.0)};
+}
+
 double exponentialGap(Rng& rng, double rate) { return -std::log(1.0 - rng.uniform()) / rate; }
 
 }  // namespace
@@ -159,13 +170,15 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
     while (tilt_i < tilts.size() && tilts[tilt_i].t0 + tilts[tilt_i].duration < t) ++tilt_i;
     const double look = look_i < looks.size() ? looks[look_i].eval(t) : 0.0;
     const double tilt = tilt_i < tilts.size() ? tilts[tilt_i].eval(t) : 0.0;
+    const double wave_on = smoothstep(0.5 * (t - t_move));
+    const Wave wave = calibrationWave(h, t - t_move);
 
-    const double yaw = ps[i].yaw + look + h.sway_yaw * g * std::sin(0.5 * ph + ph_yaw) + tremor * tr_yaw.eval(t);
-    const double pitch = tilt + h.sway_pitch * g * std::cos(ph + ph_pitch) + tremor * tr_pitch.eval(t);
-    const double roll = h.sway_roll * g * std::sin(0.5 * ph) + tremor * tr_roll.eval(t);
+    const double yaw = ps[i].yaw + look + wave_on * wave.yaw + h.sway_yaw * g * std::sin(0.5 * ph + ph_yaw) + tremor * tr_yaw.eval(t);
+    const double pitch = tilt + wave_on * wave.pitch + h.sway_pitch * g * std::cos(ph + ph_pitch) + tremor * tr_pitch.eval(t);
+    const double roll = wave_on * wave.roll + h.sway_roll * g * std::sin(0.5 * ph) + tremor * tr_roll.eval(t);
     const double lateral = h.sway_lateral * g * std::sin(0.5 * ph);
     const double cy = std::cos(ps[i].yaw), sy = std::sin(ps[i].yaw);
-    const double z = fz + h.carry_height + h.bob_amplitude * g * std::cos(ph);
+    const double z = fz + h.carry_height + wave_on * wave.height + h.bob_amplitude * g * std::cos(ph);
     control[i] << ps[i].x - sy * lateral, ps[i].y + cy * lateral, z, yaw, pitch, roll;
   }
   spdlog::info("handheld motion: {} look-around excursions, {} pitch swings over {:.1f} s", looks.size(), tilts.size(), t_end);

@@ -10,7 +10,10 @@
 ///  - hand tremor (two sines per axis, 3-8 Hz), off while standing at the start;
 ///  - look-around yaw excursions (there and back, sin^2 shaped, peak yaw rate drawn up to
 ///    `look_rate_max`) while the walker goes straight, and occasional pitch swings of 15-30 deg
-///    (looking up to the ceiling or down to the floor).
+///    (looking up to the ceiling or down to the floor);
+///  - an optional calibration wave (off by default): the rig swung on purpose in roll, pitch,
+///    yaw and height by sines of fixed, mutually incommensurate periods (wave_period times 1,
+///    1.37, 0.71 and 1.19), faded in over 2 s once the walker sets off.
 /// The result is the same C2 spline of the IMU body B as for the ground robot
 /// (GroundTruthTrajectory, frames as in terrain_follower.h): the IMU samples its exact
 /// derivatives, the lidar its poses.
@@ -40,6 +43,11 @@ struct HandheldConfig : cfg::Section {
   double tilt_angle_max = 0.5;      ///< [rad] (29 deg)
   double tilt_duration = 3.0;       ///< duration of one pitch swing, there and back [s]
   double floor_footprint = 0.6;     ///< the floor height is averaged over a cross of this size [m]
+  double wave_roll = 0.0;           ///< calibration wave: roll amplitude [rad]
+  double wave_pitch = 0.0;          ///< calibration wave: pitch amplitude [rad]
+  double wave_yaw = 0.0;            ///< calibration wave: yaw amplitude [rad]
+  double wave_height = 0.0;         ///< calibration wave: vertical amplitude [m]
+  double wave_period = 4.0;         ///< calibration wave: period of the roll sine (the others scale with it) [s]
 
   template <class V>
   void visit(V& v) {
@@ -62,6 +70,11 @@ struct HandheldConfig : cfg::Section {
     v("tilt_angle_max", tilt_angle_max, cfg::range(0.0, 1.2));
     v("tilt_duration", tilt_duration, cfg::range(0.5, 30.0));
     v("floor_footprint", floor_footprint, cfg::range(0.0, 3.0));
+    v("wave_roll", wave_roll, cfg::range(0.0, 0.8));
+    v("wave_pitch", wave_pitch, cfg::range(0.0, 0.8));
+    v("wave_yaw", wave_yaw, cfg::range(0.0, 1.5));
+    v("wave_height", wave_height, cfg::range(0.0, 0.5));
+    v("wave_period", wave_period, cfg::range(0.5, 60.0));
   }
   std::string validate() const {
     if (look_angle_max < look_angle_min) return "look_angle_max must not be below look_angle_min";

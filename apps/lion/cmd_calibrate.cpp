@@ -1,0 +1,154 @@
+// lion calibrate BAG [--config FILE] --out calib.yaml [--force] [--duration S]
+//
+// Runs LION with the lidar-IMU extrinsic T_B_L estimated online (configureCalibrationRun:
+// scan-to-scan front-end, long-baseline links), prints each axis with its sigma and its
+// observed / not observed verdict (judgeExtrinsic), and writes a config that `lion run
+// --config` reads: the input config (or an empty one) with extrinsics.T_B_L replaced by the
+// calibrated extrinsic, whose observed axes come from the estimate and the others stay as
+// configured (every axis from the estimate with --force). It calibrates the spatial extrinsic
+// only; the lidar-IMU time offset is not estimated. When the recording observes no axis (too
+// short, too still), it says so, writes nothing and exits 1.
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "cli_checks.h"
+#include "command.h"
+#include "extrinsic_report.h"
+#include "extrinsic_source.h"
+#include "lion/config/lion_config.h"
+#include "lion/core/so3.h"
+#include "lion/estimator/extrinsic_verdict.h"
+#include "lion/io/bag_reader.h"
+#include "lion/io/static_tf.h"
+#include "lion/pipeline/factory.h"
+#include "lion/pipeline/feed.h"
+
+namespace {
+
+struct CalibrateOptions {
+  std::string bag;
+  std::string config_file;
+  std::string out;
+  bool force = false;
+  double max_duration = 0.0;
+};
+
+void requireSensors(const lion::BagReader& reader, const lion::LionConfig& config) {
+  using Kind = lion::SensorMessage::Kind;
+  if (!reader.hasSensor(Kind::kImu)) {
+    throw lion::cli::CommandFailure("the recording has no IMU topic '" + config.imu.topic +
+                                    "' (imu.topic): calibration needs it (lion info BAG lists the topics)");
+  }
+  if (!reader.hasSensor(Kind::kLidar)) {
+    throw lion::cli::CommandFailure("the recording has no lidar topic '" + config.lidar.topic +
+                                    "' (lidar.topic): calibration needs it (lion info BAG lists the topics)");
+  }
+}
+
+/// The input config with extrinsics.T_B_L set to T, as YAML text.
+std::string calibratedConfig(const std::string& config_file, const lion::Pose& T, const std::string& comment) {
+  YAML::Node root = config_file.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::LoadFile(config_file);
+  if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
+  const lion::PoseConfig pc = lion::PoseConfig::fromPose(T);
+  YAML::Node pose(YAML::NodeType::Map);
+  for (double v : pc.translation) pose["translation"].push_back(v);
+  for (double v : pc.rotation_xyzw) pose["rotation_xyzw"].push_back(v);
+  pose["translation"].SetStyle(YAML::EmitterStyle::Flow);
+  pose["rotation_xyzw"].SetStyle(YAML::EmitterStyle::Flow);
+  root["extrinsics"]["T_B_L"] = pose;
+  YAML::Emitter e;
+  e.SetDoublePrecision(9);
+  e << root;
+  return comment + e.c_str() + "\n";
+}
+
+/// Writes text to path through a temporary file in the same directory.
+void writeAtomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::path(path).string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    f.close();
+    if (!f) throw lion::cli::CommandFailure("cannot write '" + tmp.string() + "'");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw lion::cli::CommandFailure("cannot write '" + path + "': " + ec.message());
+}
+
+std::string snippetComment(const CalibrateOptions& o, const lion::ExtrinsicVerdict& v, const lion::Vec6& sigma) {
+  std::string c = "# lion calibrate " + o.bag + (o.force ? " --force" : "") +
+                  ": extrinsics.T_B_L calibrated (spatial extrinsic only; the lidar-IMU time offset is not estimated)\n# ";
+  char buf[96];
+  for (int i = 0; i < 6; ++i) {
+    const bool rot = i < 3;
+    std::snprintf(buf, sizeof(buf), "%s%s +- %.3g %s %s", i > 0 ? ", " : "", lion::extrinsicAxisNames()[static_cast<std::size_t>(i)],
+                  rot ? sigma(i) * 180.0 / M_PI : sigma(i), rot ? "deg" : "m", v.word(i));
+    c += buf;
+  }
+  c += "\n# ";
+  c += o.force ? "--force: every axis from the estimate\n" : "observed axes from the estimate, the others as configured\n";
+  return c;
+}
+
+void calibrate(const CalibrateOptions& o) {
+  lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
+  lion::cli::resolveExtrinsic(o.bag, o.config_file, config);
+  lion::configureCalibrationRun(config);
+  if (config.extrinsics.covariance_interval <= 0.0) config.extrinsics.covariance_interval = 1.0;
+  lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));
+  requireSensors(reader, config);
+  const auto pipeline = lion::makePipeline(lion::PipelineMethod::kLion, config, {});
+  lion::FeedOptions fo;
+  fo.max_duration = o.max_duration;
+  const lion::FeedResult fed = lion::feed(reader, *pipeline, fo);
+  const lion::PipelineSummary ps = pipeline->summary();
+  const lion::EstimatorSummary& s = *ps.estimator;
+  const lion::Pose configured = config.extrinsics.T_B_L.toPose();
+  const lion::ExtrinsicVerdict verdict = judgeExtrinsic(configured, s.T_B_L, s.T_B_L_sigma, config.extrinsics, {}, o.force);
+
+  std::printf("lion calibrate on %s (%s): spatial extrinsic T_B_L only (the lidar-IMU time offset is not estimated)\n",
+              o.bag.c_str(), reader.recording().describe().c_str());
+  std::printf("  data: %.1f s, %zu keyframes (%zu standing still, %zu without a lidar factor), %zu long-baseline links\n",
+              fed.all.span(), s.keyframes, s.scans_standstill, s.scans_without_lidar_factor, s.long_baseline_factors);
+  std::printf("  configured T_B_L (the guess): %s; prior sigma %.3f m, %.2f deg\n",
+              lion::describeExtrinsic(configured).c_str(), config.extrinsics.prior_sigma_translation,
+              config.extrinsics.prior_sigma_rotation * 180.0 / M_PI);
+  if (s.initialized) lion::cli::printExtrinsicReport(s, config.extrinsics, verdict);
+  std::fflush(stdout);
+  if (!s.initialized || !verdict.anyObserved()) {
+    throw lion::cli::CommandFailure(
+        std::string("the recording observes no axis of T_B_L (") +
+        (!s.initialized ? "LION never initialized" : !s.T_B_L_sigma.allFinite() ? "no covariance of the extrinsic was computed"
+                                                                                 : "every sigma stays near its prior") +
+        "): it is too short or too still; record a few tens of seconds turning the rig about every axis. Nothing written");
+  }
+  writeAtomically(o.out, calibratedConfig(o.config_file, verdict.calibrated, snippetComment(o, verdict, s.T_B_L_sigma)));
+  std::printf("  wrote %s (%s); use it with lion run --config %s\n", o.out.c_str(),
+              o.force ? "every axis from the estimate (--force)" : "only the observed axes changed", o.out.c_str());
+}
+
+lion::cli::CommandRegistrar reg(45, [](CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  auto* sub = app.add_subcommand(
+      "calibrate",
+      "Calibrate the lidar-IMU extrinsic T_B_L online on a recording and write a config with the observed axes");
+  sub->add_option("bag", o->bag, "ROS 1 .bag, rosbag2 directory, .mcap or .db3 with IMU and lidar topics")
+      ->required()
+      ->check(CLI::ExistingPath);
+  sub->add_option("--config", o->config_file, "YAML config; its extrinsics.T_B_L (or /tf_static) is the guess")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", o->out, "the YAML config to write (the input config with the calibrated T_B_L)")->required();
+  sub->add_flag("--force", o->force, "take every axis from the estimate, observed or not");
+  sub->add_option("--duration", o->max_duration, "use only this many seconds of data (0: all)")
+      ->check(lion::cli::finiteNonNegative());
+  sub->callback([o] { calibrate(*o); });
+});
+
+}  // namespace
