@@ -7,7 +7,7 @@
 # rotated Rz(-3 deg) Rx(2 deg).
 name: handheld-calibration
 description: handheld OS0-64 + IMU swung in roll, pitch, yaw and height while walked through a room (extrinsic calibration)
-duration: 60
+duration: 140
 platform: handheld
 world:
   kind: tiles

@@ -21,14 +21,14 @@ Pose pose(const Vec3& phi, const Vec3& t) {
 TEST(ExtrinsicVerdict, ObservedWhenTheSigmaIsWellBelowThePriorAndTheBound) {
   ExtrinsicsConfig c;  // prior 0.2 m, 0.0873 rad
   Vec6 sigma;
-  //       rx: 0.1 x prior   ry: 0.6 x prior  rz: 0.4 x prior but 1 deg   tx: 1 cm  ty: 3 cm  tz: 0.19 m
-  sigma << 0.00873, 0.0524, 0.0175, 0.01, 0.03, 0.19;
+  //       rx: 0.1 x prior   ry: 0.6 x prior  rz: 0.3 x prior but 1.4 deg   tx: 1 cm  ty: 4 cm  tz: 0.19 m
+  sigma << 0.00873, 0.0524, 0.025, 0.01, 0.04, 0.19;
   const ExtrinsicVerdict v = judgeExtrinsic(Pose::Identity(), Pose::Identity(), sigma, c);
   EXPECT_TRUE(v.observed[0]);
   EXPECT_FALSE(v.observed[1]);  // above half the prior
-  EXPECT_FALSE(v.observed[2]);  // above the 0.5 deg bound
+  EXPECT_FALSE(v.observed[2]);  // above the 1 deg bound
   EXPECT_TRUE(v.observed[3]);
-  EXPECT_FALSE(v.observed[4]);  // below half the prior, above the 2 cm bound
+  EXPECT_FALSE(v.observed[4]);  // below half the prior, above the 3 cm bound
   EXPECT_FALSE(v.observed[5]);
   EXPECT_STREQ(v.word(0), "observed");
   EXPECT_STREQ(v.word(5), "not observed");

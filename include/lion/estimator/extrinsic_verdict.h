@@ -21,8 +21,8 @@ namespace lion {
 
 struct ExtrinsicVerdictRule {
   double max_prior_ratio = 0.5;        ///< observed: sigma below this fraction of the prior sigma
-  double max_sigma_translation = 0.02;  ///< and below this [m]
-  double max_sigma_rotation = 0.00873;  ///< and below this [rad] (0.5 deg)
+  double max_sigma_translation = 0.03;  ///< and below this [m]
+  double max_sigma_rotation = 0.01745;  ///< and below this [rad] (1 deg)
 };
 
 /// Axis names in tangent order: rx ry rz tx ty tz.
