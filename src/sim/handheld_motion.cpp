@@ -159,6 +159,7 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
   std::vector<Vec6> control(n);
   const auto floorAt = [&](long k) { return floor_z[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(floor_z.size()) - 1))]; };
   std::size_t look_i = 0, tilt_i = 0;
+  const bool waving = h.wave_roll > 0.0 || h.wave_pitch > 0.0 || h.wave_yaw > 0.0 || h.wave_height > 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = dt * static_cast<double>(i);
     const long k = static_cast<long>(i / kFloorStride);
@@ -170,16 +171,19 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
     while (tilt_i < tilts.size() && tilts[tilt_i].t0 + tilts[tilt_i].duration < t) ++tilt_i;
     const double look = look_i < looks.size() ? looks[look_i].eval(t) : 0.0;
     const double tilt = tilt_i < tilts.size() ? tilts[tilt_i].eval(t) : 0.0;
-    const double wave_on = smoothstep(0.5 * (t - t_move));
-    const Wave wave = calibrationWave(h, t - t_move);
 
-    const double yaw = ps[i].yaw + look + wave_on * wave.yaw + h.sway_yaw * g * std::sin(0.5 * ph + ph_yaw) + tremor * tr_yaw.eval(t);
-    const double pitch = tilt + wave_on * wave.pitch + h.sway_pitch * g * std::cos(ph + ph_pitch) + tremor * tr_pitch.eval(t);
-    const double roll = wave_on * wave.roll + h.sway_roll * g * std::sin(0.5 * ph) + tremor * tr_roll.eval(t);
+    const double yaw = ps[i].yaw + look + h.sway_yaw * g * std::sin(0.5 * ph + ph_yaw) + tremor * tr_yaw.eval(t);
+    const double pitch = tilt + h.sway_pitch * g * std::cos(ph + ph_pitch) + tremor * tr_pitch.eval(t);
+    const double roll = h.sway_roll * g * std::sin(0.5 * ph) + tremor * tr_roll.eval(t);
     const double lateral = h.sway_lateral * g * std::sin(0.5 * ph);
     const double cy = std::cos(ps[i].yaw), sy = std::sin(ps[i].yaw);
-    const double z = fz + h.carry_height + wave_on * wave.height + h.bob_amplitude * g * std::cos(ph);
+    const double z = fz + h.carry_height + h.bob_amplitude * g * std::cos(ph);
     control[i] << ps[i].x - sy * lateral, ps[i].y + cy * lateral, z, yaw, pitch, roll;
+    if (waving) {
+      const double on = smoothstep(0.5 * (t - t_move));
+      const Wave w = calibrationWave(h, t - t_move);
+      control[i].tail<4>() += Eigen::Vector4d(on * w.height, on * w.yaw, on * w.pitch, on * w.roll);
+    }
   }
   spdlog::info("handheld motion: {} look-around excursions, {} pitch swings over {:.1f} s", looks.size(), tilts.size(), t_end);
 
