@@ -95,6 +95,41 @@ TEST(Handheld, MotionIsASixDofWalkWithFastTurnsAndPitchSwings) {
   }
 }
 
+// handheld-calibration: the rig swung on purpose, roll and pitch up to about 30 deg, yaw
+// sweeps on top of the walk, 30 cm of height change; still for the static initialization.
+TEST(Handheld, CalibrationWaveExcitesEveryAxis) {
+  const Scenario sc = handheld("handheld-calibration");
+  EXPECT_EQ(sc.platform, "handheld");
+  EXPECT_FALSE(sc.wheel.enabled);
+  auto sim = motionOnly(sc);
+  const GroundTruthTrajectory& gt = sim->trajectory();
+  const double t0 = sim->startTime();
+  for (double t = t0; t < t0 + 2.0; t += 0.01) ASSERT_LT(gt.spline.evaluate(t).omega_B.norm(), 1e-12) << t - t0;
+  double max_roll = 0.0, max_pitch = 0.0, max_rate_x = 0.0, max_rate_y = 0.0, max_rate_z = 0.0;
+  double z_min = 1e9, z_max = -1e9;
+  for (double t = t0 + 3.0; t <= t0 + 25.0; t += 0.01) {
+    Vec6 v, d1, d2;
+    gt.spline.channels(t, v, d1, d2);
+    max_pitch = std::max(max_pitch, std::abs(v[4]));
+    max_roll = std::max(max_roll, std::abs(v[5]));
+    z_min = std::min(z_min, v[2]);
+    z_max = std::max(z_max, v[2]);
+    const Vec3 w = gt.spline.evaluate(t).omega_B;
+    max_rate_x = std::max(max_rate_x, std::abs(w.x()));
+    max_rate_y = std::max(max_rate_y, std::abs(w.y()));
+    max_rate_z = std::max(max_rate_z, std::abs(w.z()));
+  }
+  std::cout << "handheld-calibration, first 25 s: max |roll| " << max_roll / kDeg << " deg, max |pitch| "
+            << max_pitch / kDeg << " deg, body rates (" << max_rate_x / kDeg << ", " << max_rate_y / kDeg << ", "
+            << max_rate_z / kDeg << ") deg/s, height range " << z_max - z_min << " m\n";
+  EXPECT_GT(max_roll, 25.0 * kDeg);
+  EXPECT_LT(max_roll, 33.0 * kDeg);
+  EXPECT_GT(max_pitch, 25.0 * kDeg);
+  EXPECT_LT(max_pitch, 33.0 * kDeg);
+  for (double r : {max_rate_x, max_rate_y, max_rate_z}) EXPECT_GT(r, 25.0 * kDeg);
+  EXPECT_GT(z_max - z_min, 0.2);
+}
+
 // The step bob: in the office (flat floor) the height oscillates by 2-4 cm peak to peak at
 // about the 2 Hz step frequency while walking.
 TEST(Handheld, StepBobIsAFewCentimetresAtTheStepFrequency) {

@@ -19,7 +19,7 @@ const std::string kDir = std::string(LION_SOURCE_DIR) + "/config/scenarios";
 TEST(Scenario, ShippedScenariosLoad) {
   const std::vector<std::string> names{"arch-coal-mine", "jpl-corridor", "office-slip", "tunnel-a1", "tunnel-a2",
                                        "tunnel-b1",      "tunnel-b2",    "calibration", "handheld",  "handheld-2hz",
-                                       "road",           "road-compensated"};
+                                       "road",           "road-compensated", "handheld-calibration"};
   for (const auto& n : names) {
     const std::string path = findScenario(n, {kDir});
     const Scenario s = loadScenarioFile(path);
