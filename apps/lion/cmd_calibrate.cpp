@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +101,9 @@ std::string snippetComment(const CalibrateOptions& o, const lion::ExtrinsicVerdi
 void calibrate(const CalibrateOptions& o) {
   lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   lion::cli::resolveExtrinsic(o.bag, o.config_file, config);
+  if (config.frontend.registration != lion::FrontendRegistration::kScanToScan) {
+    spdlog::info("calibration runs the scan-to-scan front-end (online extrinsic estimation needs it), not the config's");
+  }
   lion::configureCalibrationRun(config);
   if (config.extrinsics.covariance_interval <= 0.0) config.extrinsics.covariance_interval = 1.0;
   lion::BagReader reader(o.bag, lion::bagReaderOptionsFromConfig(config));

@@ -72,9 +72,19 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
   }
   std::printf("  time: %.2f s wall (%.1fx real time); front-end %.2f ms/scan, back-end %.2f ms/scan\n", wall,
               wall > 0 ? span / wall : 0.0, s.mean_frontend_ms, s.mean_backend_ms);
+  if (s.extrinsic_online) {  // each axis observed or not, and the calibrated extrinsic
+    const lion::ExtrinsicVerdict v = lion::judgeExtrinsic(extrinsics.T_B_L.toPose(), s.T_B_L, s.T_B_L_sigma, extrinsics);
+    lion::cli::printExtrinsicReport(s, extrinsics, v);
+  }
   if (s.extrinsic_online) {
-    const lion::Pose configured = extrinsics.T_B_L.toPose();
-    lion::cli::printExtrinsicReport(s, extrinsics, lion::judgeExtrinsic(configured, s.T_B_L, s.T_B_L_sigma, extrinsics));
+    const lion::Vec3 t = s.T_B_L.translation();
+    const lion::Vec6& sg = s.T_B_L_sigma;
+    std::printf("  extrinsic T_B_L (online): translation (%.4f, %.4f, %.4f) m", t.x(), t.y(), t.z());
+    if (sg.allFinite()) {
+      std::printf(" +- (%.4f, %.4f, %.4f) m, rotation +- (%.2f, %.2f, %.2f) deg", sg(3), sg(4), sg(5),
+                  sg(0) * 180.0 / M_PI, sg(1) * 180.0 / M_PI, sg(2) * 180.0 / M_PI);
+    }
+    std::printf("\n");
   }
   std::printf("  registration: %zu at the first try, %zu after a retry, %zu failed\n", s.gicp_first_try,
               s.gicp_recovered, s.gicp_failed);

@@ -12,12 +12,6 @@ void printExtrinsicReport(const EstimatorSummary& s, const ExtrinsicsConfig& con
   constexpr double kDeg = 180.0 / M_PI;
   const Vec3 t = s.T_B_L.translation();
   const Vec6& sg = s.T_B_L_sigma;
-  std::printf("  extrinsic T_B_L (online): translation (%.4f, %.4f, %.4f) m", t.x(), t.y(), t.z());
-  if (sg.allFinite()) {
-    std::printf(" +- (%.4f, %.4f, %.4f) m, rotation +- (%.2f, %.2f, %.2f) deg", sg(3), sg(4), sg(5), sg(0) * kDeg,
-                sg(1) * kDeg, sg(2) * kDeg);
-  }
-  std::printf("\n");
   // Per axis: the translation itself; the rotation as the angle from the configured rotation
   // (R = R_configured Exp(phi), the smoother's tangent).
   const Pose configured = config.T_B_L.toPose();

@@ -1,6 +1,6 @@
 #pragma once
-/// The online extrinsic as `lion run` and `lion calibrate` print it: the estimate with its
-/// sigmas, the observed / not observed verdict of each axis (judgeExtrinsic), and the
+/// The online extrinsic axis by axis, as `lion run` and `lion calibrate` print it: each axis's
+/// estimate, sigma, prior and observed / not observed verdict (judgeExtrinsic), then the
 /// calibrated T_B_L (the estimate on the observed axes, the configured value on the others).
 #include "lion/config/sensor_config.h"
 #include "lion/estimator/estimator.h"
