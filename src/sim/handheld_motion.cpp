@@ -50,6 +50,17 @@ Tremor makeTremor(Rng& rng) {
   return tr;
 }
 
+/// The calibration wave (HandheldConfig::wave_*): roll, pitch, yaw [rad] and height [m] at time t.
+struct Wave {
+  double roll = 0.0, pitch = 0.0, yaw = 0.0, height = 0.0;
+};
+
+Wave calibrationWave(const HandheldConfig& h, double t) {
+  const double w = 2.0 * kPi / h.wave_period;
+  return {h.wave_roll * std::sin(w * t), h.wave_pitch * std::sin(w * t / 1.37 + 1.0),
+          h.wave_yaw * std::sin(w * t / 0.71 + 2.0), h.wave_height * std::sin(w * t / 1.19 + 3.0)};
+}
+
 double exponentialGap(Rng& rng, double rate) { return -std::log(1.0 - rng.uniform()) / rate; }
 
 }  // namespace
@@ -148,6 +159,7 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
   std::vector<Vec6> control(n);
   const auto floorAt = [&](long k) { return floor_z[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(floor_z.size()) - 1))]; };
   std::size_t look_i = 0, tilt_i = 0;
+  const bool waving = h.wave_roll > 0.0 || h.wave_pitch > 0.0 || h.wave_yaw > 0.0 || h.wave_height > 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = dt * static_cast<double>(i);
     const long k = static_cast<long>(i / kFloorStride);
@@ -167,6 +179,11 @@ GroundTruthTrajectory followHandheld(const PlanarMotion& motion, const World* wo
     const double cy = std::cos(ps[i].yaw), sy = std::sin(ps[i].yaw);
     const double z = fz + h.carry_height + h.bob_amplitude * g * std::cos(ph);
     control[i] << ps[i].x - sy * lateral, ps[i].y + cy * lateral, z, yaw, pitch, roll;
+    if (waving) {
+      const double on = smoothstep(0.5 * (t - t_move));
+      const Wave w = calibrationWave(h, t - t_move);
+      control[i].tail<4>() += Eigen::Vector4d(on * w.height, on * w.yaw, on * w.pitch, on * w.roll);
+    }
   }
   spdlog::info("handheld motion: {} look-around excursions, {} pitch swings over {:.1f} s", looks.size(), tilts.size(), t_end);
 
