@@ -6,7 +6,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench clean sanitize fuzz
+.PHONY: all deps configure build build-demo node demo test bench clean sanitize fuzz
 
 all: build
 
@@ -17,10 +17,20 @@ configure: deps
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS) > $(BUILD_DIR).configure.log 2>&1 \
 	  || (cat $(BUILD_DIR).configure.log; exit 1)
 
+# Everything: the libraries, the lion command, the ROS node, the tests and the benchmarks.
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS) -- --no-print-directory
 
-demo: build
+# The demo runs the lion command only: its first build compiles the libraries and the CLI,
+# not the tests, the benchmarks or the ROS node (make test and make node build those).
+build-demo: configure
+	@bash scripts/timed-build.sh $(BUILD_DIR) $(JOBS) lion
+
+# lion_node, for the ROS quick start in the README.
+node: configure
+	@bash scripts/timed-build.sh $(BUILD_DIR) $(JOBS) lion lion_node
+
+demo: build-demo
 	@bash scripts/demo.sh $(BUILD_DIR)
 
 test: build

@@ -13,6 +13,7 @@
 #include "command.h"
 #include "interrupt.h"
 #include "lion/config/lion_config.h"
+#include "lion/core/log_time.h"
 #include "lion/estimator/run_verdict.h"
 #include "lion/io/bag_reader.h"
 #include "lion/io/static_tf.h"
@@ -46,6 +47,17 @@ void writeMap(const std::string& path, const lion::VoxelMapAccumulator& map) {
   }
   const bool ply = path.size() >= 4 && path.compare(path.size() - 4, 4, ".ply") == 0;
   lion::writePointCloudFile(path, cloud, ply ? lion::PointCloudFileFormat::kPlyBinary : lion::PointCloudFileFormat::kPcdBinary);
+}
+
+/// One line per scan-level state the run went through: "low observability: 1 stretch, 47.5 s
+/// (453 scans), the longest from 12.38 s to 59.90 s" (times since the start of the recording).
+void printHealthStretches(const std::vector<lion::HealthEpisodeTotals>& episodes) {
+  for (const lion::HealthEpisodeTotals& e : episodes) {
+    const std::string what = lion::shortName(e.event);
+    std::printf("  %s: %zu stretch%s, %.1f s (%zu scans), the longest from %s to %s\n", what.c_str(), e.stretches,
+                e.stretches == 1 ? "" : "es", e.seconds, e.scans, lion::sinceStart(e.longest_begin).c_str(),
+                lion::sinceStart(e.longest_end).c_str());
+  }
 }
 
 void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double wall) {
@@ -99,6 +111,7 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
   }
   std::printf("  without a lidar factor: longest %.2f s; fastest keyframe %.1f m/s\n", s.health.longest_without_lidar,
               s.health.max_speed);
+  printHealthStretches(s.health_episodes);
   std::printf("  final health: %s%s\n", lion::toString(s.final_state),
               s.moving_start ? " (initialized while moving: best-effort gravity)" : "");
 }

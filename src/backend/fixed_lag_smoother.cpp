@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/backend/fixed_lag_smoother.h"
 
 #include <ceres/covariance.h>
@@ -132,7 +133,7 @@ void FixedLagSmoother::initialize(const NavState& state, const ImuBias& bias, co
                                                   Eigen::MatrixXd(we.asDiagonal()), Eigen::VectorXd::Zero(6)),
               {T_B_L_});
   }
-  spdlog::debug("FixedLagSmoother: initialized at t={:.6f}", state.t);
+  spdlog::debug("FixedLagSmoother: initialized at {}", sinceStartAndStamp(state.t, 6));
 }
 
 KeyframeEstimate FixedLagSmoother::estimateOf(const Keyframe& kf) const {
@@ -168,7 +169,7 @@ std::unique_ptr<ceres::LossFunction> FixedLagSmoother::lidarLoss() const {
 bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from, Keyframe& to, double t) {
   if (!usableLidarMeasurement(m.T_Lprev_Lcurr, m.information)) {
     if (input_log_.allow(t)) {
-      spdlog::warn("FixedLagSmoother: lidar measurement at t={:.6f} is not finite/symmetric; ignored{}", t, input_log_.suppressedNote());
+      spdlog::warn("FixedLagSmoother: lidar measurement at {} is not finite/symmetric; ignored{}", sinceStartAndStamp(t, 6), input_log_.suppressedNote());
     }
     return false;
   }
@@ -180,7 +181,7 @@ bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from,
 bool FixedLagSmoother::addLidarMapFactor(const LidarMapMeasurement& m, Keyframe& cur) {
   if (!usableLidarMeasurement(m.T_W_L, m.information)) {
     if (input_log_.allow(cur.t)) {
-      spdlog::warn("FixedLagSmoother: lidar map measurement at t={:.6f} is not finite/symmetric; ignored{}", cur.t, input_log_.suppressedNote());
+      spdlog::warn("FixedLagSmoother: lidar map measurement at {} is not finite/symmetric; ignored{}", sinceStartAndStamp(cur.t, 6), input_log_.suppressedNote());
     }
     return false;
   }
@@ -200,7 +201,7 @@ void FixedLagSmoother::addLinkFactors(const std::vector<LidarLink>& links, Keyfr
     }
     if (!from) {
       if (input_log_.allow(link.t_from)) {
-        spdlog::warn("FixedLagSmoother: lidar link from t={:.6f} ignored: no such keyframe in the window{}", link.t_from, input_log_.suppressedNote());
+        spdlog::warn("FixedLagSmoother: lidar link from {} ignored: no such keyframe in the window{}", sinceStartAndStamp(link.t_from, 6), input_log_.suppressedNote());
       }
       ++res.links_ignored;
     } else if (addLidarFactor(link.measurement, *from, cur, cur.t)) {
@@ -214,7 +215,7 @@ void FixedLagSmoother::addLinkFactors(const std::vector<LidarLink>& links, Keyfr
 void FixedLagSmoother::addWheelFactor(const WheelVelocityMeasurement& wheel, Keyframe& cur) {
   if (!wheel.v_B.allFinite() || !wheel.information.allFinite()) {
     if (input_log_.allow(cur.t)) {
-      spdlog::warn("FixedLagSmoother: wheel measurement at t={:.6f} is not finite; ignored{}", cur.t, input_log_.suppressedNote());
+      spdlog::warn("FixedLagSmoother: wheel measurement at {} is not finite; ignored{}", sinceStartAndStamp(cur.t, 6), input_log_.suppressedNote());
     }
     return;
   }
@@ -264,7 +265,7 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
   SmootherResult res;
   auto reject = [&](const std::string& why) {
     if (solve_log_.allow(t)) {
-      spdlog::warn("FixedLagSmoother: keyframe at t={:.6f} rejected: {}{}", t, why, solve_log_.suppressedNote());
+      spdlog::warn("FixedLagSmoother: keyframe at {} rejected: {}{}", sinceStartAndStamp(t, 6), why, solve_log_.suppressedNote());
     }
     res.ok = false;
     res.message = why;

@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/baselines/wio.h"
 
 #include <spdlog/spdlog.h>
@@ -128,7 +129,7 @@ std::optional<OdometryOutput> WheelInertialOdometry::addImu(const ImuSample& imu
   if (!finiteSample(imu) || (have_imu_ && imu.t <= last_imu_.t)) {
     ++stats_.imu_dropped;
     if (shouldLog(stats_.imu_dropped)) {
-      spdlog::warn("wio: IMU sample at {:.6f} s dropped ({}; {} so far)", imu.t,
+      spdlog::warn("wio: IMU sample at {} dropped ({}; {} so far)", sinceStartAndStamp(imu.t, 6),
                    finiteSample(imu) ? "not after the previous sample" : "non-finite", stats_.imu_dropped);
     }
     return std::nullopt;
@@ -137,7 +138,7 @@ std::optional<OdometryOutput> WheelInertialOdometry::addImu(const ImuSample& imu
     // Not the motion: not integrated; the next sample bridges the hole as a gap.
     ++stats_.imu_saturated;
     if (shouldLog(stats_.imu_saturated)) {
-      spdlog::warn("wio: saturated IMU sample at {:.6f} s not integrated ({} so far)", imu.t, stats_.imu_saturated);
+      spdlog::warn("wio: saturated IMU sample at {} not integrated ({} so far)", sinceStartAndStamp(imu.t, 6), stats_.imu_saturated);
     }
     return std::nullopt;
   }
@@ -165,7 +166,7 @@ void WheelInertialOdometry::processImu(const ImuSample& imu, bool replay) {
     last_gap_t_ = imu.t;
     if (!replay) {
       ++stats_.imu_gaps;
-      spdlog::warn("wio: IMU gap of {:.3f} s at {:.3f} s, bridged by holding the last measurement", dt, imu.t);
+      spdlog::warn("wio: IMU gap of {:.3f} s at {}, bridged by holding the last measurement", dt, sinceStartAndStamp(imu.t));
     }
   }
   // Measurements over the interval: the mean of its two ends (the last sample across a gap).
@@ -224,7 +225,7 @@ void WheelInertialOdometry::applyWheel(const WheelSample& wheel, const Vec3& ome
   if (!applied) {
     if (replaying_) return;
     ++stats_.wheel_gated;
-    if (shouldLog(stats_.wheel_gated)) spdlog::warn("wio: wheel speed rejected by the innovation gate at {:.3f} s", wheel.t);
+    if (shouldLog(stats_.wheel_gated)) spdlog::warn("wio: wheel speed rejected by the innovation gate at {}", sinceStartAndStamp(wheel.t));
     return;
   }
   // The wheel yaw rate measures the gyro bias well only at standstill (encoders at zero);
@@ -309,7 +310,7 @@ void WheelInertialOdometry::tryInitialize(const ImuSample& imu) {
                  "gravity from the mean specific force, gyro bias left at 0",
                  max_speed, avg.gyro_mean.norm());
   } else {
-    spdlog::info("wio: initialized at {:.3f} s from {} static IMU samples", imu.t, init_imu_.size());
+    spdlog::info("wio: initialized at {} from {} static IMU samples", sinceStartAndStamp(imu.t), init_imu_.size());
   }
   startFiltering(imu);
 }
@@ -359,7 +360,7 @@ void WheelInertialOdometry::startFiltering(const ImuSample& imu) {
 }
 
 void WheelInertialOdometry::restart(const char* reason) {
-  spdlog::error("wio: {} at {:.3f} s; re-initializing", reason, t_);
+  spdlog::error("wio: {} at {}; re-initializing", reason, sinceStartAndStamp(t_));
   ++stats_.restarts;
   initialized_ = false;
   init_imu_.clear();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "estimator_impl.h"
+#include "lion/core/log_time.h"
 #include "lion/imu/imu_limits.h"
 #include "lion/imu/imu_noise_config.h"
 #include "lion/lidar/deskew.h"
@@ -71,7 +72,7 @@ void Estimator::addImu(const ImuSample& input) {
   if (d.summary.imu_samples == 0 && d.summary.scans == 0) d.summary.data_start = s.t;
   if (d.summary.no_imu) {
     // The IMU starts late: LION starts now (the scans before it were dropped and counted).
-    spdlog::warn("IMU data from t={:.3f} on, after {} lidar scans without: LION starts", s.t,
+    spdlog::warn("IMU data from {} on, after {} lidar scans without: LION starts", sinceStartAndStamp(s.t),
                  d.summary.scans_dropped_no_imu);
     d.summary.no_imu = false;
   }
@@ -138,8 +139,8 @@ void Estimator::addLidar(const LidarScan& input) {
       ++d.summary.scans_dropped_no_imu;
       if (d.no_imu_log.allow(scan.stamp)) {
         const std::string imu_end =
-            d.imu.empty() ? std::string("no IMU sample is buffered") : fmt::format("the IMU data ends at t={:.3f}", d.imu.latestTime());
-        spdlog::warn("lidar scan at t={:.3f} dropped: {} and does not reach it{}", d.pending_scans.front().scan.stamp,
+            d.imu.empty() ? std::string("no IMU sample is buffered") : fmt::format("the IMU data ends at {}", sinceStart(d.imu.latestTime()));
+        spdlog::warn("lidar scan at {} dropped: {} and does not reach it{}", sinceStartAndStamp(d.pending_scans.front().scan.stamp),
                      imu_end, d.no_imu_log.suppressedNote());
       }
       d.pending_scans.pop_front();
@@ -169,6 +170,9 @@ void Estimator::finish() {
   d.processReadyScans(true);
   if (d.summary.data_end > d.summary.data_start) d.monitor.finish(d.summary.data_end);
   d.summary.final_state = d.health.state;
+  if (!d.finished) d.episodes.finish();
+  d.finished = true;
+  d.summary.health_episodes = d.episodes.totals();
 }
 
 EstimatorSummary Estimator::summary() const {
@@ -231,9 +235,12 @@ void Estimator::Impl::updateHealth(double t, HealthState state, HealthEvent even
   health.event = event;
   health.lidar_rejection = rejection;
   health.reason = std::move(reason);
-  if (changed && state != HealthState::kOk) {
+  // The scan-level states are logged as stretches (HealthEpisodes, in reportHealth).
+  if (changed && state != HealthState::kOk && !isScanEpisodeEvent(event)) {
     LogLimiter& lim = health_log[static_cast<std::size_t>(event)];
-    if (lim.allow(t)) spdlog::warn("health {} at t={:.3f}: {}{}", toString(state), t, health.reason, lim.suppressedNote());
+    if (lim.allow(t)) {
+      spdlog::warn("health {} at {}: {}{}", toString(state), sinceStartAndStamp(t), health.reason, lim.suppressedNote());
+    }
   }
   if (changed && callbacks.on_health) callbacks.on_health(health);
 }

@@ -15,6 +15,7 @@
 #include "lion/core/log_limiter.h"
 #include "lion/estimator/estimator.h"
 #include "lion/estimator/gyro_lidar_check.h"
+#include "lion/estimator/health_episodes.h"
 #include "lion/estimator/health_monitor.h"
 #include "lion/estimator/imu_buffer.h"
 #include "lion/estimator/input_guard.h"
@@ -124,6 +125,8 @@ struct Estimator::Impl {
   /// Rate limits of the repeated messages: per health event, and the estimator's own.
   std::vector<LogLimiter> health_log;
   LogLimiter imu_gap_log, no_imu_log, smoother_log, map_log;
+  HealthEpisodes episodes;               ///< the scan-level states, logged as stretches
+  bool finished = false;                 ///< finish() ran (the stretches are closed)
   EstimatorSummary summary;
   double frontend_ms_sum = 0.0, backend_ms_sum = 0.0;
 

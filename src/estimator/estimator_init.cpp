@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "estimator_impl.h"
+#include "lion/core/log_time.h"
 #include "lion/imu/static_init.h"
 #include <cmath>
 
@@ -61,8 +62,8 @@ void Estimator::Impl::tryInitialize() {
   }
   const Mat3& R = r.R_W_B;
   const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  spdlog::info("initialized at t={:.3f}: roll {:.2f} deg, pitch {:.2f} deg, gyro bias [{:.4f} {:.4f} {:.4f}] rad/s",
-               init.t, roll * 57.29578, pitch * 57.29578, r.bias.gyro.x(), r.bias.gyro.y(), r.bias.gyro.z());
+  spdlog::info("initialized at {}: roll {:.2f} deg, pitch {:.2f} deg, gyro bias [{:.4f} {:.4f} {:.4f}] rad/s",
+               sinceStartAndStamp(init.t), roll * 57.29578, pitch * 57.29578, r.bias.gyro.x(), r.bias.gyro.y(), r.bias.gyro.z());
   const bool suspect = moving_start || r.large_gyro_mean;
   updateHealth(init.t, suspect ? HealthState::kWarn : HealthState::kOk,
                suspect ? HealthEvent::kInitializedWhileMoving : HealthEvent::kNone, suspect ? r.message : "");

@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "estimator_impl.h"
+#include "lion/core/log_time.h"
 #include "lion/lidar/observability.h"
 
 namespace lion {
@@ -59,9 +60,9 @@ void Estimator::Impl::processReadyScans(bool flush) {
     } else if (!initialized) {
       if (imu.latestTime() < t_end && !flush) return;
       // Scans before the end of initialization cannot be placed in W: skipped.
-      spdlog::debug("scan at t={:.3f} before initialization: skipped", scan.stamp);
+      spdlog::debug("scan at {} before initialization: skipped", sinceStartAndStamp(scan.stamp));
     } else if (t_end <= init.t) {
-      spdlog::debug("scan at t={:.3f} ends before the initialization time: skipped", scan.stamp);
+      spdlog::debug("scan at {} ends before the initialization time: skipped", sinceStartAndStamp(scan.stamp));
     } else if (imu.latestTime() >= t_end || (flush && imu.latestTime() > scan.stamp) || imuBehindLidar()) {
       // At the end of data the last scan is processed with the IMU held over its last part.
       if (method == EstimatorMethod::kLion) {
@@ -306,7 +307,7 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
   // Divergence or a rejected keyframe: restart the window from the IMU prediction.
   ++summary.smoother_restarts;
   if (smoother_log.allow(f.t_end)) {
-    spdlog::error("smoother failed at t={:.3f} ({}): re-initializing from the IMU prediction{}", f.t_end,
+    spdlog::error("smoother failed at {} ({}): re-initializing from the IMU prediction{}", sinceStartAndStamp(f.t_end),
                   res.ok ? "speed or state out of bounds" : res.message, smoother_log.suppressedNote());
   }
   NavState x = f.predicted;
@@ -353,6 +354,11 @@ void Estimator::Impl::reportHealth(const ScanFrame& f) {
   } else {
     updateHealth(f.t_end, HealthState::kOk, HealthEvent::kNone);
   }
+  const std::string why = health.event == HealthEvent::kLowObservability
+                              ? fmt::format("kappa {:.1f} above observability.kappa_threshold {:.1f}", f.obs.kappa,
+                                            config.observability.kappa_threshold)
+                              : health.reason;
+  episodes.scan(f.t_end, health.state, health.event, why);
   if (callbacks.on_health) callbacks.on_health(health);
 }
 
@@ -383,7 +389,7 @@ void Estimator::Impl::checkGyroAgainstLidar(const ScanFrame& f, const Pose& T_ta
   gyro_check.add(imu_angle, lidar_angle);
   if (!gyro_check.disagrees()) return;
   summary.gyro_problem = gyro_check.describe();
-  spdlog::error("t={:.3f}: {}", f.t_end, summary.gyro_problem);
+  spdlog::error("{}: {}", sinceStartAndStamp(f.t_end), summary.gyro_problem);
   updateHealth(f.t_end, HealthState::kError, HealthEvent::kImuUnits, summary.gyro_problem);
 }
 
@@ -406,8 +412,8 @@ void Estimator::Impl::updateMap(const ScanFrame& f) {
       !local_map->empty()) {
     map_restarted_in_failure_streak = true;
     if (map_log.allow(f.t_end)) {
-      spdlog::warn("t={:.3f}: {} scans in a row did not match the local map: the map restarts from this scan{}",
-                   f.t_end, consecutive_lidar_failures, map_log.suppressedNote());
+      spdlog::warn("{}: {} scans in a row did not match the local map: the map restarts from this scan{}",
+                   sinceStartAndStamp(f.t_end), consecutive_lidar_failures, map_log.suppressedNote());
     }
     local_map->clear();
     ++summary.map_resets;

@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/estimator/input_guard.h"
 
 #include <spdlog/spdlog.h>
@@ -71,7 +72,7 @@ InputVerdict StreamGuard::check(double t, bool payload_valid) {
     if (drop_log_.allow(t)) {
       const std::string last =
           stats_.accepted > 0 ? fmt::format("last accepted {:.6f}", stats_.last_t) : std::string("none accepted yet");
-      spdlog::warn("{} input at t={:.6f} dropped: {} ({}; {} so far){}", stats_.name, t, toString(v), last, *counter,
+      spdlog::warn("{} input at {} dropped: {} ({}; {} so far){}", stats_.name, sinceStartAndStamp(t, 6), toString(v), last, *counter,
                    drop_log_.suppressedNote());
     }
     return v;
@@ -86,7 +87,7 @@ InputVerdict StreamGuard::check(double t, bool payload_valid) {
     if (stats_.in_gap) {
       ++stats_.gaps;
       if (gap_log_.allow(t)) {
-        spdlog::warn("{} gap of {:.3f} s before t={:.6f} (threshold {:.3f} s; {} so far){}", stats_.name, dt, t,
+        spdlog::warn("{} gap of {:.3f} s before {} (threshold {:.3f} s; {} so far){}", stats_.name, dt, sinceStartAndStamp(t, 6),
                      threshold, stats_.gaps, gap_log_.suppressedNote());
       }
     } else {

@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/estimator/long_baseline_links.h"
 
 #include <spdlog/spdlog.h>
@@ -44,7 +45,7 @@ LongBaselineLinks::Result LongBaselineLinks::link(const PreprocessedCloud& cloud
   const GicpResult r = gicp.align(*target, cloud, guess);
   const LidarCheck c = acceptance.check(r, guess, cloud.size());
   if (!c.measurement) {
-    spdlog::debug("long-baseline lidar factor from t={:.3f} rejected: {}", t_from, c.describe());
+    spdlog::debug("long-baseline lidar factor from {} rejected: {}", sinceStartAndStamp(t_from), c.describe());
     res.rejected = true;
     return res;
   }

@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/estimator/wheel_aiding.h"
 
 #include <spdlog/spdlog.h>
@@ -96,8 +97,8 @@ bool WheelAiding::gateAccepts(double t, double v_wheel, bool imu_gap) const {
   if (gate_speed_ <= 0.0 || imu_gap || !reference_ || t - reference_->t > gate_max_duration_) return true;
   const double innovation = (v_wheel - reference_->v_wheel) - reference_->imu_dv;
   if (std::abs(innovation) <= gate_speed_) return true;
-  spdlog::debug("wheel factor at t={:.3f} skipped: the wheel speed changed {:.3f} m/s more than the IMU's since t={:.3f}",
-                t, innovation, reference_->t);
+  spdlog::debug("wheel factor at {} skipped: the wheel speed changed {:.3f} m/s more than the IMU's since {}",
+                sinceStartAndStamp(t), innovation, sinceStart(reference_->t));
   return false;
 }
 

@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/hero/supervisor.h"
 
 #include <spdlog/spdlog.h>
@@ -98,7 +99,7 @@ void Supervisor::decide(double t) {
         return;
       }
     }
-    if (!all_failing_) spdlog::error("supervisor at t={:.3f}: no source passes its tests ({}); staying on {}", t,
+    if (!all_failing_) spdlog::error("supervisor at {}: no source passes its tests ({}); staying on {}", sinceStartAndStamp(t),
                                      verdicts[a].reason, monitors_[a].name());
     all_failing_ = true;
     return;
@@ -157,9 +158,9 @@ void Supervisor::switchTo(int source, double t, const std::string& reason) {
   active_ = source;
   active_since_ = t;
   if (rec.from.empty()) {
-    spdlog::info("supervisor at t={:.3f}: output starts on {} ({})", t, rec.to, reason);
+    spdlog::info("supervisor at {}: output starts on {} ({})", sinceStartAndStamp(t), rec.to, reason);
   } else {
-    spdlog::warn("supervisor at t={:.3f}: switch {} -> {}: {}", t, rec.from, rec.to, reason);
+    spdlog::warn("supervisor at {}: switch {} -> {}: {}", sinceStartAndStamp(t), rec.from, rec.to, reason);
   }
   switches_.push_back(rec);
   if (on_switch) on_switch(rec);

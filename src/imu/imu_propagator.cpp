@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/core/log_limiter.h"
 #include "lion/imu/imu_propagator.h"
 
@@ -83,8 +84,8 @@ PropagateStatus ImuPropagator::propagate(const ImuSample& s) {
   last_ = s;
   if (ImuGapRule{options_.max_dt}.isGap(dt)) {
     if (gap_log_.allow(s.t)) {
-      spdlog::warn("ImuPropagator: {:.3f} s between IMU samples at t = {:.6f} (max {:.3f} s); integrated best-effort{}",
-                   dt, s.t, options_.max_dt, gap_log_.suppressedNote());
+      spdlog::warn("ImuPropagator: {:.3f} s between IMU samples at {} (max {:.3f} s); integrated best-effort{}",
+                   dt, sinceStartAndStamp(s.t, 6), options_.max_dt, gap_log_.suppressedNote());
     }
     return PropagateStatus::kGap;
   }

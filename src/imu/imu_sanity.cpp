@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/imu/imu_sanity.h"
 
 #include <spdlog/spdlog.h>
@@ -63,19 +64,19 @@ ImuSampleCheck ImuSanityMonitor::check(const ImuSample& s) {
     spdlog::warn("IMU: duplicated timestamp {:.9f} ({} so far) dropped", s.t, n.duplicate);
   }
   if (c.has(kImuOutOfOrder) && shouldLog(++n.out_of_order)) {
-    spdlog::warn("IMU: out-of-order sample t = {:.6f}, {:.6f} s before the previous ({} so far) dropped", s.t, -c.dt,
+    spdlog::warn("IMU: out-of-order sample {}, {:.6f} s before the previous ({} so far) dropped", sinceStartAndStamp(s.t, 6), -c.dt,
                  n.out_of_order);
   }
   if (!c.usable()) return c;
   if (c.has(kImuGap) && shouldLog(++n.gaps)) {
-    spdlog::warn("IMU: gap of {:.3f} s before t = {:.6f} (max {:.3f} s; {} so far)", c.dt, s.t, limits_.maxInterval(),
+    spdlog::warn("IMU: gap of {:.3f} s before {} (max {:.3f} s; {} so far)", c.dt, sinceStartAndStamp(s.t, 6), limits_.maxInterval(),
                  n.gaps);
   }
   if (c.has(kImuAccelSaturated) && shouldLog(++n.accel_saturated)) {
-    spdlog::warn("IMU: accelerometer saturated at t = {:.6f} ({} so far)", s.t, n.accel_saturated);
+    spdlog::warn("IMU: accelerometer saturated at {} ({} so far)", sinceStartAndStamp(s.t, 6), n.accel_saturated);
   }
   if (c.has(kImuGyroSaturated) && shouldLog(++n.gyro_saturated)) {
-    spdlog::warn("IMU: gyroscope saturated at t = {:.6f} ({} so far)", s.t, n.gyro_saturated);
+    spdlog::warn("IMU: gyroscope saturated at {} ({} so far)", sinceStartAndStamp(s.t, 6), n.gyro_saturated);
   }
   ++n.accepted;
   n.max_interval = std::max(n.max_interval, c.dt);

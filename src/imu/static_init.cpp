@@ -1,3 +1,4 @@
+#include "lion/core/log_time.h"
 #include "lion/imu/static_init.h"
 
 #include <spdlog/spdlog.h>
@@ -133,7 +134,7 @@ StaticInitResult estimateStaticInit(const std::vector<ImuSample>& samples, const
       << config.accel_magnitude_tolerance << " (accelerometer scale or units?)";
   }
   r.message = m.str();
-  if (!r.message.empty()) spdlog::warn("static init at t = {:.3f}: {}", r.t, r.message);
+  if (!r.message.empty()) spdlog::warn("static init at {}: {}", sinceStartAndStamp(r.t), r.message);
   return r;
 }
 

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "lion/core/log_time.h"
+
 namespace lion {
 namespace {
 
@@ -41,6 +43,7 @@ FeedResult feed(MessageSource& source, OdometryPipeline& pipeline, const FeedOpt
       r.reached_max_duration = true;
       break;
     }
+    if (r.all.messages == 0) setLogTimeOrigin(msg.t);  // the log lines' "0 s" (lion/core/log_time.h)
     count(r.all, msg.t);
     count(countOf(r, msg.kind), msg.t);
     if (options.on_error) {

@@ -5,9 +5,11 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lion/config/lion_config.h"
 #include "lion/core/types.h"
+#include "lion/estimator/health_episodes.h"
 #include "lion/estimator/health_monitor.h"
 #include "lion/estimator/outputs.h"
 
@@ -57,6 +59,8 @@ struct EstimatorSummary {
   /// rejected after the retries (GicpRetry, lion/estimator/lidar_acceptance.h).
   std::size_t gicp_first_try = 0, gicp_recovered = 0, gicp_failed = 0;
   HealthTotals health;               ///< dead reckoning, starvation, implausible motion (HealthMonitor)
+  /// Stretches of the scan-level states (low observability, lidar rejected, ...; HealthEpisodes).
+  std::vector<HealthEpisodeTotals> health_episodes;
   double mean_frontend_ms = 0.0;
   double mean_backend_ms = 0.0;
   HealthState final_state = HealthState::kInitializing;

@@ -1,7 +1,8 @@
 #pragma once
 /// The one loop that drains a MessageSource (lion/core/sensor_message.h) into an
 /// OdometryPipeline: each message goes to addImu / addLidar / addWheel in the order the
-/// source hands it out, and finish() follows the end of the source.
+/// source hands it out, and finish() follows the end of the source. The first message's
+/// stamp becomes the origin of the log lines' time (setLogTimeOrigin, lion/core/log_time.h).
 #include <cstddef>
 #include <exception>
 #include <functional>
