@@ -12,6 +12,14 @@ std::size_t index(HealthEvent e) { return static_cast<std::size_t>(e); }
 }  // namespace
 
 std::string shortName(HealthEvent e) {
+  switch (e) {
+    case HealthEvent::kLowObservability: return "low observability";
+    case HealthEvent::kLidarRejected: return "lidar rejected";
+    case HealthEvent::kLidarGap: return "lidar gap";
+    case HealthEvent::kImplausibleMotion: return "implausible motion";
+    case HealthEvent::kDeadReckoning: return "dead reckoning";
+    default: break;
+  }
   std::string s = toString(e);
   const auto cut = s.find_first_of("(:");
   if (cut != std::string::npos) s.erase(cut);
