@@ -12,6 +12,7 @@ PKGS=(
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
   libtf2-msgs-dev libdiagnostic-msgs-dev libroscpp-dev libstd-msgs-dev catkin
   ros-core python3-rosbag rosbash librosbag-dev
+  python3-rostopic python3-nav-msgs python3-geometry-msgs python3-diagnostic-msgs python3-sensor-msgs python3-tf2-msgs
   libbz2-dev libroslz4-dev libzstd-dev liblz4-dev libsqlite3-dev clang-14 libclang-rt-14-dev
   chromium
 )

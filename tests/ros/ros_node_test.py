@@ -7,7 +7,8 @@ runs `lion run` on it offline, then for playback rates 1 and 3: starts lion_node
 
 Checks (rate 1): ~odometry at the IMU rate (200 Hz, within 5 %), every offline odometry
 stamp published, the trajectory within 1 cm of the offline one (associated by stamp),
-~health published, nothing dropped by the node. Checks (rate 3): no error / smoother
+~health published, nothing dropped by the node, `rostopic hz /lion_node/odometry` at the
+IMU rate (the Python message classes installed). Checks (rate 3): no error / smoother
 reset in ~health, odometry within 0.5 m of offline, no jump between consecutive outputs.
 Every process is started in its own process group and killed on any exit path.
 Exit 77 (ctest SKIP_RETURN_CODE) only when ROS is genuinely absent.
@@ -159,8 +160,13 @@ def online_run(rate, args, env, master, bag, config, logdir, offline, method="li
     cpu0, wall0 = cpu_seconds(node_pid), time.time()
     play = start("play_" + tag, ["rosbag", "play", "--clock", "-q", "-r", str(rate), "--wait-for-subscribers",
                                  bag, "--topics", "/imu/data", "/velodyne_points", "/wheel/odom"], env, logdir)
+    # What a user types to see that the node works (README, ROS quick start): it needs the
+    # Python message packages (python3-nav-msgs, ...) that scripts/install-deps.sh installs.
+    hz = start("hz_" + tag, ["rostopic", "hz", "/lion_node/odometry"], env, logdir) if rate == 1.0 else None
     if play.wait(timeout=120) != 0:
         raise Failure("rosbag play failed (see %s/play_%s.log)" % (logdir, tag))
+    if hz is not None:
+        stop(hz, signal.SIGINT, 5.0)
     cpu1, wall1 = cpu_seconds(node_pid), time.time()
     # Let the node drain its buffers (idle flush 0.5 s): wait until it stops using CPU.
     last, still = cpu_seconds(node_pid), 0
@@ -213,6 +219,13 @@ def online_run(rate, args, env, master, bag, config, logdir, offline, method="li
     m["cov_set"] = all(c[0] > 0.0 and c[35] > 0.0 for _, _, c in odom)
     m["final_health"] = health_values(health[-1]) if health else {}
     m["levels"] = [max(s.level for s in h.status) for h in health]
+    if hz is not None:
+        with open(os.path.join(logdir, "hz_" + tag + ".log")) as f:
+            text = f.read()
+        rates = [float(line.split(":")[1]) for line in text.splitlines() if line.startswith("average rate:")]
+        m["rostopic_hz"] = rates[-1] if rates else None
+        m["rostopic_hz_text"] = ("average rate %.3f Hz" % rates[-1] if rates else
+                                 (text.strip().splitlines()[-1] if text.strip() else "(nothing printed)"))
     return m
 
 
@@ -314,6 +327,9 @@ def main():
     check(h1.get("dropped_overload") == "0" and h1.get("dropped_out_of_order") == "0",
           "rate 1: nothing dropped by the node", errors)
     check(m1["keyframes"] > 0, "rate 1: ~keyframes published", errors)
+    log("rate 1: rostopic hz /lion_node/odometry: " + m1["rostopic_hz_text"])
+    check(m1["rostopic_hz"] is not None and abs(m1["rostopic_hz"] - IMU_RATE) <= 0.1 * IMU_RATE,
+          "rate 1: rostopic hz /lion_node/odometry reports the IMU rate (within 10 %)", errors)
 
     m3 = online_run(3.0, args, env, master, bag, config, logdir, offline)
     report(m3)
