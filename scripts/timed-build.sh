@@ -12,7 +12,7 @@ for t in "$@"; do
 done
 if [ "$first" = 1 ]; then
   # Measured on a 2-core machine without a compiler cache (README, "Set-up").
-  echo "build: $* (first build: about 15 minutes on 2 cores; later builds compile only what changed)"
+  echo "build: $* (a first build: about 7 minutes on 2 idle cores; later builds compile only what changed)"
 fi
 start=$(date +%s)
 cmake --build "$BUILD_DIR" -j "$JOBS" --target "$@" -- --no-print-directory
