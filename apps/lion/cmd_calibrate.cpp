@@ -28,6 +28,7 @@
 #include "lion/io/static_tf.h"
 #include "lion/pipeline/factory.h"
 #include "lion/pipeline/feed.h"
+#include "progress.h"
 
 namespace {
 
@@ -37,6 +38,7 @@ struct CalibrateOptions {
   std::string out;
   bool force = false;
   double max_duration = 0.0;
+  bool quiet = false;
 };
 
 void requireSensors(const lion::BagReader& reader, const lion::LionConfig& config) {
@@ -99,6 +101,7 @@ std::string snippetComment(const CalibrateOptions& o, const lion::ExtrinsicVerdi
 }
 
 void calibrate(const CalibrateOptions& o) {
+  lion::cli::applyQuiet(o.quiet);
   lion::LionConfig config = o.config_file.empty() ? lion::LionConfig{} : lion::loadConfigFile(o.config_file);
   lion::cli::resolveExtrinsic(o.bag, o.config_file, config);
   if (config.frontend.registration != lion::FrontendRegistration::kScanToScan) {
@@ -111,7 +114,12 @@ void calibrate(const CalibrateOptions& o) {
   const auto pipeline = lion::makePipeline(lion::PipelineMethod::kLion, config, {});
   lion::FeedOptions fo;
   fo.max_duration = o.max_duration;
+  lion::cli::ProgressLine progress("calibrate", lion::cli::ProgressLine::Unit::kDataSeconds,
+                                   lion::cli::recordingProgressTotal(reader.recording(), o.max_duration),
+                                   lion::cli::ProgressLine::wanted(o.quiet));
+  lion::cli::followInDataTime(fo, progress);
   const lion::FeedResult fed = lion::feed(reader, *pipeline, fo);
+  progress.finish();
   const lion::PipelineSummary ps = pipeline->summary();
   const lion::EstimatorSummary& s = *ps.estimator;
   const lion::Pose configured = config.extrinsics.T_B_L.toPose();
@@ -150,6 +158,7 @@ lion::cli::CommandRegistrar reg(45, [](CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", o->out, "the YAML config to write (the input config with the calibrated T_B_L)")->required();
   sub->add_flag("--force", o->force, "take every axis from the estimate, observed or not");
+  lion::cli::addQuietFlag(sub, o->quiet);
   sub->add_option("--duration", o->max_duration, "use only this many seconds of data (0: all)")
       ->check(lion::cli::finiteNonNegative());
   sub->callback([o] { calibrate(*o); });

@@ -208,12 +208,6 @@ std::string interruption(const lion::FeedResult& fed) {
   return by + buf;
 }
 
-/// The progress line's total: the recording's record-time span (0: unknown), cut at --duration.
-double progressTotal(const lion::RecordingReader& recording, double max_duration) {
-  const double span = recording.span().seconds();
-  if (max_duration > 0.0) return span > 0.0 ? std::min(span, max_duration) : max_duration;
-  return span;
-}
 
 void run(const RunOptions& o) {
   lion::cli::applyQuiet(o.quiet);
@@ -241,14 +235,9 @@ void run(const RunOptions& o) {
   fo.max_duration = o.max_duration;
   fo.stop_requested = [] { return lion::cli::Interrupt::requested(); };
   lion::cli::ProgressLine progress("run", lion::cli::ProgressLine::Unit::kDataSeconds,
-                                   progressTotal(reader.recording(), o.max_duration),
+                                   lion::cli::recordingProgressTotal(reader.recording(), o.max_duration),
                                    lion::cli::ProgressLine::wanted(o.quiet));
-  if (progress.enabled()) {
-    fo.on_message = [&progress, t0 = std::optional<double>(), n = std::size_t{0}](const lion::SensorMessage& m) mutable {
-      if (!t0) t0 = m.t;
-      if (++n % 16 == 0) progress.update(m.t - *t0);
-    };
-  }
+  lion::cli::followInDataTime(fo, progress);
   const lion::FeedResult fed = lion::feed(reader, *pipeline, fo);
   progress.finish();
   writer.close();

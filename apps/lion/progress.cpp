@@ -9,6 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+
+#include "lion/io/recording.h"
+#include "lion/pipeline/feed.h"
 
 namespace lion::cli {
 namespace {
@@ -181,6 +185,20 @@ void addQuietFlag(CLI::App* sub, bool& quiet) {
 
 void applyQuiet(bool quiet) {
   if (quiet && spdlog::get_level() < spdlog::level::warn) spdlog::set_level(spdlog::level::warn);
+}
+
+double recordingProgressTotal(const RecordingReader& recording, double max_duration) {
+  const double span = recording.span().seconds();
+  if (max_duration > 0.0) return span > 0.0 ? std::min(span, max_duration) : max_duration;
+  return span;
+}
+
+void followInDataTime(FeedOptions& options, ProgressLine& progress) {
+  if (!progress.enabled()) return;
+  options.on_message = [&progress, t0 = std::optional<double>(), n = std::size_t{0}](const SensorMessage& m) mutable {
+    if (!t0) t0 = m.t;
+    if (++n % 16 == 0) progress.update(m.t - *t0);
+  };
 }
 
 }  // namespace lion::cli

@@ -14,6 +14,10 @@
 namespace CLI {
 class App;
 }
+namespace lion {
+class RecordingReader;
+struct FeedOptions;
+}  // namespace lion
 
 namespace lion::cli {
 
@@ -68,5 +72,13 @@ std::shared_ptr<spdlog::sinks::sink> progressAwareSink(std::shared_ptr<spdlog::s
 void addQuietFlag(CLI::App* sub, bool& quiet);
 /// With `quiet`: logs below warn are dropped.
 void applyQuiet(bool quiet);
+
+/// The total of a progress line over a recording: its record-time span, cut at
+/// `max_duration` (> 0); 0 when unknown.
+double recordingProgressTotal(const RecordingReader& recording, double max_duration);
+
+/// Makes `options.on_message` advance `progress` in seconds of data since the first
+/// message (nothing when the line is not drawn).
+void followInDataTime(FeedOptions& options, ProgressLine& progress);
 
 }  // namespace lion::cli

@@ -187,6 +187,15 @@ TEST_F(FirstHourCli, ProgressLineOnlyOnATerminal) {
   const Result sim_pipe = run(sim + (dir_ / "sim-pipe").string());
   EXPECT_EQ(sim_pipe.status, 0) << sim_pipe.out;
   EXPECT_FALSE(has(sim_pipe.out, "s of data")) << sim_pipe.out;
+
+  // lion calibrate draws the same line (whatever its verdict on this straight shaft).
+  const std::string cal = lion() + " calibrate " + bag + " --config " + (dir_ / "sim/calibration.yaml").string() +
+                          " --duration 8 --out ";
+  const Result cal_tty = onTerminal(cal + (dir_ / "calib-tty.yaml").string());
+  EXPECT_TRUE(has(cal_tty.out, "\rcalibrate: ")) << cal_tty.out;
+  EXPECT_TRUE(has(cal_tty.out, " / 8.0 s of data (")) << cal_tty.out;
+  const Result cal_pipe = run(cal + (dir_ / "calib-pipe.yaml").string());
+  EXPECT_FALSE(has(cal_pipe.out, "s of data (")) << cal_pipe.out;
 }
 
 TEST_F(FirstHourCli, BareLionExits2AndHelpShowsDefaultsAndScenarios) {
