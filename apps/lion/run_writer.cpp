@@ -1,9 +1,12 @@
 #include "run_writer.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
+#include "lion/core/log_time.h"
 #include "lion/estimator/extrinsic_verdict.h"
 #include "lion/io/tum.h"
 
@@ -28,13 +31,24 @@ const char* odometryRate(PipelineMethod method) {
 }
 }  // namespace
 
+namespace {
+/// ",12.380000000": seconds since the recording's first message (the log time base,
+/// lion/core/log_time.h), beside the bag stamp `t`; ",nan" before the first message.
+std::string sinceStartField(double t) {
+  const std::optional<double> t0 = logTimeOrigin();
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), ",%.9f", t0 ? t - *t0 : std::nan(""));
+  return buf;
+}
+}  // namespace
+
 RunWriter::RunWriter(const std::string& dir, PipelineMethod method, const ExtrinsicsConfig& extrinsics)
     : dir_(dir), method_(method), extrinsics_config_(extrinsics) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
   odometry_ = open("odometry.tum", std::string("# t tx ty tz qx qy qz qw  (IMU body B in W, ") + odometryRate(method) + ")");
-  if (emitsSwitches(method)) switches_ = open("switches.csv", "t,from,to,reason");
+  if (emitsSwitches(method)) switches_ = open("switches.csv", "t,from,to,reason,t_since_start");
   if (!emitsKeyframes(method)) return;
   keyframes_ = open("keyframes.tum", "# t tx ty tz qx qy qz qw  (smoothed keyframes, IMU body B in W)");
   observability_ = open("observability.csv",
@@ -46,7 +60,8 @@ RunWriter::RunWriter(const std::string& dir, PipelineMethod method, const Extrin
   states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used,standstill");
   health_ = open("health.csv",
                  "t,state,imu_rate,lidar_rate,wheel_rate,imu_max_gap,lidar_max_gap,imu_dropped,lidar_dropped,"
-                 "scans,scans_without_lidar,kappa,frontend_ms,backend_ms,gicp_first_try,gicp_recovered,gicp_failed,reason");
+                 "scans,scans_without_lidar,kappa,frontend_ms,backend_ms,gicp_first_try,gicp_recovered,gicp_failed,reason,"
+                 "t_since_start");
 }
 
 LineFile RunWriter::open(const std::string& name, const std::string& header) {
@@ -97,13 +112,14 @@ void RunWriter::health(const HealthOutput& h) {
                 toString(h.state), h.imu_rate, h.lidar_rate, h.wheel_rate, h.imu_max_gap, h.lidar_max_gap,
                 h.imu_dropped, h.lidar_dropped, h.scans_processed, h.scans_without_lidar_factor, h.kappa, h.gicp_ms,
                 h.smoother_ms, h.gicp_first_try, h.gicp_recovered, h.gicp_failed);
-  health_.line(buf + csvField(h.reason));
+  health_.line(buf + csvField(h.reason) + sinceStartField(h.t));
 }
 
 void RunWriter::switchEvent(const hero::SwitchRecord& r) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.9f,", r.t);
-  switches_.line(buf + csvField(r.from.empty() ? "none" : r.from) + ',' + csvField(r.to) + ',' + csvField(r.reason));
+  switches_.line(buf + csvField(r.from.empty() ? "none" : r.from) + ',' + csvField(r.to) + ',' + csvField(r.reason) +
+                 sinceStartField(r.t));
 }
 
 PipelineSinks RunWriter::sinks() {

@@ -66,8 +66,13 @@ TEST_F(RunMethodsCli, HeroWritesSupervisedOdometryAndSwitches) {
   ASSERT_EQ(r.status, 0) << r.out;
   const auto sw = lines(dir_ / "hero/switches.csv");
   ASSERT_GE(sw.size(), 2u);
-  EXPECT_EQ(sw[0], "t,from,to,reason");
-  EXPECT_NE(sw[1].find(",none,lion,start"), std::string::npos) << sw[1];
+  EXPECT_EQ(sw[0], "t,from,to,reason,t_since_start");
+  EXPECT_NE(sw[1].find(",none,lion,start,"), std::string::npos) << sw[1];
+  // t_since_start is the bag stamp less the recording's first stamp (the bag starts at 100 s).
+  const double t = std::strtod(sw[1].c_str(), nullptr);
+  const double since = std::strtod(sw[1].substr(sw[1].rfind(',') + 1).c_str(), nullptr);
+  EXPECT_GE(since, 0.0) << sw[1];
+  EXPECT_NEAR(t - since, 100.0, 0.01) << sw[1];
   for (const char* f : {"odometry.tum", "keyframes.tum", "observability.csv", "extrinsics.csv", "health.csv"})
     EXPECT_TRUE(fs::exists(dir_ / "hero" / f)) << f;
   const lion::Trajectory est = lion::readTum((dir_ / "hero/odometry.tum").string());
