@@ -34,9 +34,10 @@ void checkSerializedPointCloud2(const std::vector<std::uint8_t>& bytes);
 /// Deserializes a message of type M from its bytes; throws std::runtime_error
 /// "malformed serialized <type> (<why>)" on an overrun.
 template <class M>
-M deserializeMessage(std::vector<std::uint8_t>& bytes) {
+M deserializeMessage(const std::vector<std::uint8_t>& bytes) {
   M msg;
-  ros::serialization::IStream stream(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  // IStream takes a mutable pointer but only reads through it.
+  ros::serialization::IStream stream(const_cast<std::uint8_t*>(bytes.data()), static_cast<std::uint32_t>(bytes.size()));
   try {
     ros::serialization::deserialize(stream, msg);
   } catch (const ros::Exception& e) {

@@ -31,8 +31,6 @@ WheelSample wheelFromTwist(const TwistMsg& tw, const double* cov36, double t, do
   return w;
 }
 
-std::vector<std::uint8_t> copyOf(const std::vector<std::uint8_t>& d) { return d; }
-
 }  // namespace
 
 MsgKind msgKindOf(const std::string& type) {
@@ -82,8 +80,7 @@ ImuSample decodeImu(const RecordingTopic& topic, const std::vector<std::uint8_t>
     s.omega_B = m.angular_velocity;
     return s;
   }
-  auto bytes = copyOf(data);
-  const auto msg = deserializeMessage<sensor_msgs::Imu>(bytes);
+  const auto msg = deserializeMessage<sensor_msgs::Imu>(data);
   return imuFromMsg(msg, stampSeconds(msg.header.stamp, ros::Time().fromNSec(static_cast<std::uint64_t>(record_ns))));
 }
 
@@ -110,21 +107,20 @@ WheelSample decodeWheel(const RecordingTopic& topic, MsgKind kind, const std::ve
     }
     throw std::runtime_error("topic " + topic.name + ": " + topic.type + " is not a wheel twist type");
   }
-  auto bytes = copyOf(data);
   switch (kind) {
     case MsgKind::kOdometry: {
-      const auto msg = deserializeMessage<nav_msgs::Odometry>(bytes);
+      const auto msg = deserializeMessage<nav_msgs::Odometry>(data);
       return wheelFromMsg(msg, stampSeconds(msg.header.stamp, record), speed_noise, yaw_rate_noise);
     }
     case MsgKind::kTwistStamped: {
-      const auto msg = deserializeMessage<geometry_msgs::TwistStamped>(bytes);
+      const auto msg = deserializeMessage<geometry_msgs::TwistStamped>(data);
       TwistMsg tw;
       tw.linear = Vec3(msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z);
       tw.angular = Vec3(msg.twist.angular.x, msg.twist.angular.y, msg.twist.angular.z);
       return wheelFromTwist(tw, nullptr, stampSeconds(msg.header.stamp, record), speed_noise, yaw_rate_noise);
     }
     case MsgKind::kTwistWithCovarianceStamped: {
-      const auto msg = deserializeMessage<geometry_msgs::TwistWithCovarianceStamped>(bytes);
+      const auto msg = deserializeMessage<geometry_msgs::TwistWithCovarianceStamped>(data);
       TwistMsg tw;
       tw.linear = Vec3(msg.twist.twist.linear.x, msg.twist.twist.linear.y, msg.twist.twist.linear.z);
       tw.angular = Vec3(msg.twist.twist.angular.x, msg.twist.twist.angular.y, msg.twist.twist.angular.z);
@@ -176,8 +172,7 @@ RawPointCloud decodeCloud(const RecordingTopic& topic, MsgKind kind, std::vector
 
 TfMessageMsg decodeTf(const RecordingTopic& topic, const std::vector<std::uint8_t>& data) {
   if (isCdr(topic)) return decodeTfMessageCdr(data);
-  auto bytes = copyOf(data);
-  const auto msg = deserializeMessage<tf2_msgs::TFMessage>(bytes);
+  const auto msg = deserializeMessage<tf2_msgs::TFMessage>(data);
   TfMessageMsg out;
   for (const auto& t : msg.transforms) {
     TransformStampedMsg x;
