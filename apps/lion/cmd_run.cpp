@@ -103,7 +103,15 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
   if (s.time_offset_online) {
     std::printf("  time offset (online, t_imu = t_lidar + offset): %.2f ms", 1e3 * s.time_offset);
     if (std::isfinite(s.time_offset_sigma)) std::printf(" +- %.2f ms", 1e3 * s.time_offset_sigma);
-    std::printf("\n");
+    std::printf(" from %zu registration pairs; ", s.time_offset_pairs);
+    if (!s.time_offset_observed) {
+      std::printf("not observed (its std stays above extrinsics.time_offset_apply_sigma, or under 10 s of motion): the "
+                  "scans kept %.2f ms\n",
+                  1e3 * s.time_offset_applied);
+    } else {
+      std::printf("observed; the scans use %.2f ms%s\n", 1e3 * s.time_offset_applied,
+                  s.time_offset_applied == s.time_offset ? "" : " (an estimate within 3 sigma of the prior is not applied)");
+    }
   } else if (s.time_offset != 0.0) {
     std::printf("  time offset (fixed, extrinsics.time_offset): %.2f ms applied to the lidar stamps\n", 1e3 * s.time_offset);
   }

@@ -55,7 +55,7 @@ RunWriter::RunWriter(const std::string& dir, PipelineMethod method, const Extrin
                         "t,kappa,lambda_min,lambda_mid,lambda_max,"
                         "e_min_x,e_min_y,e_min_z,e_mid_x,e_mid_y,e_mid_z,e_max_x,e_max_y,e_max_z,kappa_schur,degenerate,kappa_scan,kappa_map");
   extrinsics_ = open("extrinsics.csv", "t,tx,ty,tz,qx,qy,qz,qw,sigma_rx,sigma_ry,sigma_rz,sigma_tx,sigma_ty,sigma_tz,"
-                        "time_offset,sigma_time_offset,"
+                        "time_offset,sigma_time_offset,time_offset_applied,"
                         "observed_rx,observed_ry,observed_rz,observed_tx,observed_ty,observed_tz");
   states_ = open("states.csv", "t,vx,vy,vz,bax,bay,baz,bgx,bgy,bgz,lidar_used,standstill");
   health_ = open("health.csv",
@@ -81,10 +81,11 @@ void RunWriter::keyframe(const KeyframeOutput& k) {
   const Vec3& p = k.T_B_L.translation();
   char buf[384];
   const Vec6& sg = k.T_B_L_sigma;  // nan while the extrinsic is fixed or not yet computed
-  // time_offset [s]: t_imu = t_lidar_stamp + time_offset; its sigma nan unless estimated.
-  std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.6g,%.4g", k.t,
-                p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), sg(0), sg(1), sg(2), sg(3), sg(4), sg(5), k.time_offset,
-                k.time_offset_sigma);
+  // time_offset [s]: t_imu = t_lidar_stamp + time_offset, the estimate (its sigma nan
+  // unless estimated); time_offset_applied: the offset the scans use.
+  std::snprintf(buf, sizeof(buf), "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.6g,%.4g,%.6g",
+                k.t, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), sg(0), sg(1), sg(2), sg(3), sg(4), sg(5),
+                k.time_offset, k.time_offset_sigma, k.time_offset_applied);
   // The estimate the estimator uses (every axis); observed_*: the verdict of each axis.
   const ExtrinsicVerdict verdict = judgeExtrinsic(k.T_B_L, k.T_B_L, sg, extrinsics_config_);
   std::string line = buf;

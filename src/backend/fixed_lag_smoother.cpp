@@ -11,14 +11,12 @@
 #include <cmath>
 
 #include "lion/backend/imu_factor.h"
-#include "lion/backend/lidar_time_offset_factor.h"
 #include "lion/backend/marginalization.h"
 
 namespace lion {
 namespace {
 constexpr BlockShape kPoseShape{BlockType::kPose, 7};
 constexpr BlockShape kSpeedBiasShape{BlockType::kVector, 9};
-constexpr BlockShape kTimeOffsetShape{BlockType::kVector, 1};
 
 bool finitePose(const Pose& T) { return T.matrix().allFinite(); }
 
@@ -75,14 +73,12 @@ FixedLagSmoother::FixedLagSmoother(const SmootherConfig& config, const Extrinsic
   validateConfig(extrinsics_config_);
   if (!g_W_.allFinite()) throw std::invalid_argument("FixedLagSmoother: gravity must be finite");
   poseToParams(extrinsics_config_.T_B_L.toPose(), T_B_L_);
-  time_offset_[0] = extrinsics_config_.time_offset;
 }
 
 FixedLagSmoother::~FixedLagSmoother() = default;
 
 BlockShape FixedLagSmoother::shapeOf(const double* block) const {
   if (block == T_B_L_) return kPoseShape;
-  if (block == time_offset_) return kTimeOffsetShape;
   for (const auto& kf : window_) {
     if (block == kf->pose) return kPoseShape;
     if (block == kf->speed_bias) return kSpeedBiasShape;
@@ -101,18 +97,15 @@ void FixedLagSmoother::addFactor(FactorKind kind, std::unique_ptr<ceres::CostFun
   factors_.push_back(std::move(f));
 }
 
-void FixedLagSmoother::initialize(const NavState& state, const ImuBias& bias, const StatePriorSigmas& sigmas,
-                                  const KeyframeClock& clock) {
+void FixedLagSmoother::initialize(const NavState& state, const ImuBias& bias, const StatePriorSigmas& sigmas) {
   window_.clear();
   factors_.clear();
   dropped_any_ = false;
   last_extrinsic_covariance_t_.reset();
   poseToParams(extrinsics_config_.T_B_L.toPose(), T_B_L_);
-  time_offset_[0] = extrinsics_config_.time_offset;
 
   auto kf = std::make_unique<Keyframe>();
   kf->t = state.t;
-  kf->clock = clock;
   poseToParams(state.T_W_B, kf->pose);
   Eigen::Map<Eigen::Matrix<double, 9, 1>> sb(kf->speed_bias);
   sb << state.v_W, bias.acc, bias.gyro;
@@ -139,14 +132,6 @@ void FixedLagSmoother::initialize(const NavState& state, const ImuBias& bias, co
                                                   std::vector<Eigen::VectorXd>{Eigen::Map<const Eigen::VectorXd>(T_B_L_, 7)},
                                                   Eigen::MatrixXd(we.asDiagonal()), Eigen::VectorXd::Zero(6)),
               {T_B_L_});
-  }
-  if (extrinsics_config_.estimate_time_offset) {
-    addFactor(FactorKind::kTimeOffsetPrior,
-              std::make_unique<LinearPriorFactor>(std::vector<BlockShape>{kTimeOffsetShape},
-                                                  std::vector<Eigen::VectorXd>{Eigen::VectorXd::Constant(1, time_offset_[0])},
-                                                  Eigen::MatrixXd::Constant(1, 1, 1.0 / extrinsics_config_.time_offset_sigma),
-                                                  Eigen::VectorXd::Zero(1)),
-              {time_offset_});
   }
   spdlog::debug("FixedLagSmoother: initialized at {}", sinceStartAndStamp(state.t, 6));
 }
@@ -188,14 +173,8 @@ bool FixedLagSmoother::addLidarFactor(const LidarMeasurement& m, Keyframe& from,
     }
     return false;
   }
-  const Mat6 information = m.information / config_.lidar_covariance_scale;
-  if (extrinsics_config_.estimate_time_offset) {
-    addFactor(FactorKind::kLidar, makeLidarFactorWithTimeOffset(m.T_Lprev_Lcurr, information, from.clock, to.clock),
-              {from.pose, from.speed_bias, to.pose, to.speed_bias, T_B_L_, time_offset_}, lidarLoss());
-  } else {
-    addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, information), {from.pose, to.pose, T_B_L_},
-              lidarLoss());
-  }
+  addFactor(FactorKind::kLidar, makeLidarFactor(m.T_Lprev_Lcurr, m.information / config_.lidar_covariance_scale),
+            {from.pose, to.pose, T_B_L_}, lidarLoss());
   return true;
 }
 
@@ -206,13 +185,8 @@ bool FixedLagSmoother::addLidarMapFactor(const LidarMapMeasurement& m, Keyframe&
     }
     return false;
   }
-  const Mat6 information = m.information / config_.lidar_covariance_scale;
-  if (extrinsics_config_.estimate_time_offset) {
-    addFactor(FactorKind::kLidar, makeLidarMapFactorWithTimeOffset(m.T_W_L, information, cur.clock),
-              {cur.pose, cur.speed_bias, T_B_L_, time_offset_}, lidarLoss());
-  } else {
-    addFactor(FactorKind::kLidar, makeLidarMapFactor(m.T_W_L, information), {cur.pose, T_B_L_}, lidarLoss());
-  }
+  addFactor(FactorKind::kLidar, makeLidarMapFactor(m.T_W_L, m.information / config_.lidar_covariance_scale),
+            {cur.pose, T_B_L_}, lidarLoss());
   return true;
 }
 
@@ -286,8 +260,7 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
                                              const std::optional<LidarMeasurement>& lidar,
                                              const std::optional<WheelVelocityMeasurement>& wheel,
                                              const std::vector<LidarLink>& links,
-                                             const std::optional<LidarMapMeasurement>& lidar_map,
-                                             const KeyframeClock& clock) {
+                                             const std::optional<LidarMapMeasurement>& lidar_map) {
   const auto t_start = std::chrono::steady_clock::now();
   SmootherResult res;
   auto reject = [&](const std::string& why) {
@@ -298,7 +271,6 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
     res.message = why;
     res.latest = latest();
     res.T_B_L = extrinsic();
-    res.time_offset = timeOffset();
     res.window_size = static_cast<int>(window_.size());
     return res;
   };
@@ -307,7 +279,6 @@ SmootherResult FixedLagSmoother::addKeyframe(double t, const Preintegration& pre
   if (!appendPredictedKeyframe(t, preint)) return reject("IMU prediction not finite");
   Keyframe& prev_kf = **(window_.rbegin() + 1);
   Keyframe& cur = *window_.back();
-  cur.clock = clock;
 
   if (lidar && !addLidarFactor(*lidar, prev_kf, cur, t)) {
     res.message = "lidar measurement ignored (not finite or not symmetric)";
@@ -335,7 +306,6 @@ void FixedLagSmoother::buildProblem(ceres::Problem& problem) {
   }
   problem.AddParameterBlock(T_B_L_, 7, &manifold_);
   if (!extrinsics_config_.estimate_online) problem.SetParameterBlockConstant(T_B_L_);
-  if (extrinsics_config_.estimate_time_offset) problem.AddParameterBlock(time_offset_, 1);
   if (!config_.marginalize && dropped_any_) problem.SetParameterBlockConstant(window_.front()->pose);
   for (const Factor& f : factors_) problem.AddResidualBlock(f.cost.get(), f.loss.get(), f.blocks);
 }
@@ -347,7 +317,6 @@ FixedLagSmoother::StateSnapshot FixedLagSmoother::snapshotStates() const {
     snapshot.emplace_back(kf->speed_bias, kf->speed_bias + 9);
   }
   snapshot.emplace_back(T_B_L_, T_B_L_ + 7);
-  snapshot.emplace_back(time_offset_, time_offset_ + 1);
   return snapshot;
 }
 
@@ -359,7 +328,6 @@ void FixedLagSmoother::restoreStates(const StateSnapshot& snapshot) {
     s += 2;
   }
   std::copy(snapshot[s].begin(), snapshot[s].end(), T_B_L_);
-  std::copy(snapshot[s + 1].begin(), snapshot[s + 1].end(), time_offset_);
 }
 
 bool FixedLagSmoother::statesFinite() const {
@@ -368,7 +336,7 @@ bool FixedLagSmoother::statesFinite() const {
     finite = finite && Eigen::Map<const Eigen::Matrix<double, 7, 1>>(kf->pose).allFinite() &&
              Eigen::Map<const Eigen::Matrix<double, 9, 1>>(kf->speed_bias).allFinite();
   }
-  return finite && Eigen::Map<const Eigen::Matrix<double, 7, 1>>(T_B_L_).allFinite() && std::isfinite(time_offset_[0]);
+  return finite && Eigen::Map<const Eigen::Matrix<double, 7, 1>>(T_B_L_).allFinite();
 }
 
 SmootherResult FixedLagSmoother::solve() {
@@ -395,7 +363,6 @@ SmootherResult FixedLagSmoother::solve() {
   computeCovariances(problem, res);
   res.latest = latest();
   res.T_B_L = extrinsic();
-  res.time_offset = timeOffset();
   return res;
 }
 
@@ -405,21 +372,15 @@ void FixedLagSmoother::computeCovariances(ceres::Problem& problem, SmootherResul
   // observed T_B_L, direction by direction).
   const double t_now = window_.back()->t;
   const bool want_pose = config_.compute_covariance && res.solver.usable;
-  const bool calibration_due =
-      extrinsics_config_.covariance_interval > 0.0 && res.solver.usable &&
+  const bool want_extrinsic =
+      extrinsics_config_.estimate_online && extrinsics_config_.covariance_interval > 0.0 && res.solver.usable &&
       (!last_extrinsic_covariance_t_ || t_now - *last_extrinsic_covariance_t_ >= extrinsics_config_.covariance_interval - 1e-9);
-  const bool want_extrinsic = extrinsics_config_.estimate_online && calibration_due;
-  const bool want_time_offset = extrinsics_config_.estimate_time_offset && calibration_due;
-  if (!want_pose && !want_extrinsic && !want_time_offset) return;
+  if (!want_pose && !want_extrinsic) return;
   double* pose = window_.back()->pose;
   std::vector<std::pair<const double*, const double*>> blocks;
   if (want_pose) blocks.emplace_back(pose, pose);
   if (want_extrinsic) {
     blocks.emplace_back(T_B_L_, T_B_L_);
-    last_extrinsic_covariance_t_ = t_now;
-  }
-  if (want_time_offset) {
-    blocks.emplace_back(time_offset_, time_offset_);
     last_extrinsic_covariance_t_ = t_now;
   }
   ceres::Covariance::Options copts;
@@ -428,18 +389,6 @@ void FixedLagSmoother::computeCovariances(ceres::Problem& problem, SmootherResul
   const bool computed = covariance.Compute(blocks, &problem);
   if (want_pose) readPoseCovariance(covariance, computed, res);
   if (want_extrinsic) readExtrinsicCovariance(covariance, computed, res);
-  if (want_time_offset) readTimeOffsetCovariance(covariance, computed, res);
-}
-
-void FixedLagSmoother::readTimeOffsetCovariance(const ceres::Covariance& covariance, bool computed,
-                                                SmootherResult& res) const {
-  double variance = 0.0;
-  if (computed && covariance.GetCovarianceBlock(time_offset_, time_offset_, &variance) && std::isfinite(variance)) {
-    res.time_offset_sigma = std::sqrt(std::max(0.0, variance));
-    res.time_offset_sigma_valid = true;
-  } else if (solve_log_.allow(window_.back()->t)) {
-    spdlog::warn("FixedLagSmoother: covariance of the time offset could not be computed{}", solve_log_.suppressedNote());
-  }
 }
 
 void FixedLagSmoother::readPoseCovariance(const ceres::Covariance& covariance, bool computed, SmootherResult& res) const {

@@ -25,6 +25,13 @@ ImuPropagatorOptions propagatorOptions(const LionConfig& c) {
   o.max_dt = ImuGapRule::fromConfig(c.imu).max_interval;
   return o;
 }
+TimeOffsetEstimatorOptions timeOffsetOptions(const ExtrinsicsConfig& e) {
+  TimeOffsetEstimatorOptions o;
+  o.prior = e.time_offset;
+  o.prior_sigma = e.time_offset_sigma;
+  o.apply_sigma = e.time_offset_apply_sigma;
+  return o;
+}
 }  // namespace
 
 Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks cb)
@@ -45,6 +52,7 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       long_baseline(c.long_baseline, c.lidar.rate, c.smoother.window),
       T_B_L(c.extrinsics.T_B_L.toPose()),
       time_offset(c.extrinsics.time_offset),
+      time_offset_estimator(timeOffsetOptions(c.extrinsics)),
       propagator(propagatorOptions(c)),
       monitor(c.health),
       health_log(kNumHealthEvents, LogLimiter(3, 10.0)) {
@@ -87,6 +95,7 @@ void Estimator::addImu(const ImuSample& input) {
   }
   if (d.imu_guard.stats().in_gap) d.updateHealth(s.t, HealthState::kWarn, HealthEvent::kImuGap);
   d.imu.push(s);
+  if (d.config.extrinsics.estimate_time_offset) d.time_offset_estimator.addGyro(s.t, s.omega_B);
   ++d.summary.imu_samples;
   if (!d.initialized) {
     d.tryInitialize();
@@ -176,6 +185,9 @@ void Estimator::finish() {
   if (d.summary.data_end > d.summary.data_start) d.monitor.finish(d.summary.data_end);
   d.summary.final_state = d.health.state;
   if (!d.finished) d.episodes.finish();
+  if (!d.finished && d.config.extrinsics.estimate_time_offset && d.time_offset_estimator.pairs() > 0) {
+    d.time_offset_estimator.solve(d.T_B_L.linear());  // with the pairs since the last solve
+  }
   d.finished = true;
   d.summary.health_episodes = d.episodes.totals();
 }
@@ -193,8 +205,18 @@ EstimatorSummary Estimator::summary() const {
   if (impl_->local_map) s.map_points = impl_->local_map->size();
   s.extrinsic_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_online;
   s.time_offset_online = impl_->method == EstimatorMethod::kLion && impl_->config.extrinsics.estimate_time_offset;
+  s.time_offset_applied = impl_->time_offset;
   s.time_offset = impl_->time_offset;
-  s.time_offset_sigma = impl_->time_offset_sigma;
+  if (s.time_offset_online) {
+    const TimeOffsetEstimate& e = impl_->time_offset_estimator.estimate();
+    s.time_offset = e.offset;
+    if (e.solved) s.time_offset_sigma = e.sigma;
+    s.time_offset_pairs = e.pairs;
+    s.time_offset_observed = e.usable;
+    s.time_offset_axes = e.axis_offset;
+    s.time_offset_axes_sigma = e.axis_sigma;
+    s.time_offset_axes_disagree = e.axes_disagree;
+  }
   s.health = impl_->monitor.totals();
   s.lidar_gaps = impl_->lidar_guard.stats().gaps;
   s.lidar_period = impl_->lidar_guard.stats().period;

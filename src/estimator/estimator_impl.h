@@ -23,6 +23,7 @@
 #include "lion/estimator/long_baseline_links.h"
 #include "lion/estimator/robust_registration.h"
 #include "lion/estimator/standstill.h"
+#include "lion/estimator/time_offset_estimator.h"
 #include "lion/estimator/wheel_aiding.h"
 #include "lion/imu/imu_propagator.h"
 #include "lion/lidar/gicp.h"
@@ -38,7 +39,7 @@ struct ScanFrame {
   using Clock = std::chrono::steady_clock;
   const LidarScan* scan = nullptr;
   double t_end = 0.0;                     ///< the keyframe time
-  KeyframeClock clock;                    ///< the time offset applied to the scan, the gyro reading at t_end
+  double time_offset_applied = 0.0;       ///< by which the scan's stamp was shifted (extrinsics.time_offset or the estimate)
   bool after_gap = false;                 ///< a lidar gap preceded the scan
   Clock::time_point t_start;              ///< for the front-end time
   // predict
@@ -111,9 +112,19 @@ struct Estimator::Impl {
   Pose T_B_L;                            ///< current extrinsic estimate
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());  ///< latest extrinsic sigmas (KeyframeOutput)
   /// The lidar-IMU time offset applied to each new scan's stamp: extrinsics.time_offset, or
-  /// with estimate_time_offset the latest estimate; its latest std (NaN: not computed).
+  /// with estimate_time_offset the estimate once it is known to time_offset_apply_sigma.
   double time_offset = 0.0;
-  double time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
+  /// extrinsics.estimate_time_offset: the offset from the registrations' rotations against
+  /// the gyroscope (time_offset_estimator.h), fed by every accepted registration.
+  TimeOffsetEstimator time_offset_estimator;
+  /// The latest registered scan: its stamp (lidar clock), its keyframe number, T_target_L.
+  struct RegisteredScan {
+    TimeOffsetEstimator::ScanTimes times;
+    std::size_t keyframe = 0;
+    Mat3 R_W_L = Mat3::Identity();
+  };
+  std::optional<RegisteredScan> last_registered;
+  std::vector<float> point_dt_scratch;   ///< the scan's point times, for its ScanTimes
   GyroLidarCheck gyro_check;             ///< does the gyroscope turn as the lidar does?
   double accel_scale = 0.0;              ///< readings -> m/s^2 (imu.accel_unit; 0: auto, not decided yet)
   std::size_t consecutive_lidar_failures = 0;
@@ -131,6 +142,7 @@ struct Estimator::Impl {
   /// Rate limits of the repeated messages: per health event, and the estimator's own.
   std::vector<LogLimiter> health_log;
   LogLimiter imu_gap_log, no_imu_log, smoother_log, map_log;
+  std::optional<double> time_offset_logged;  ///< the applied time offset last logged
   HealthEpisodes episodes;               ///< the scan-level states, logged as stretches
   bool finished = false;                 ///< finish() ran (the stretches are closed)
   EstimatorSummary summary;
@@ -145,9 +157,7 @@ struct Estimator::Impl {
   /// LION with a keyframe: the newest scan is more than the bridge lag ahead of the IMU.
   bool imuBehindLidar() const;
   void processScan(const LidarScan& scan, double t_end, bool after_gap, double time_offset_applied);
-  void startFirstKeyframe(const LidarScan& scan, double t_end, const KeyframeClock& clock);
-  /// The scan's clock for the smoother: the offset applied, the gyroscope at t.
-  KeyframeClock keyframeClock(double t, double time_offset_applied) const;
+  void startFirstKeyframe(const LidarScan& scan, double t_end);
   void predict(ScanFrame& f);
   void preprocess(ScanFrame& f) const;
   void measureLidar(ScanFrame& f);
@@ -166,9 +176,11 @@ struct Estimator::Impl {
   void updateMap(const ScanFrame& f);
   void addKeyframeCloud(double t, const PreprocessedCloud& cloud, const Pose& T_W_L);
   void emitKeyframe(const ScanFrame& f);
+  /// The time offset of a keyframe output: the estimate and its std, the offset applied.
+  void fillTimeOffset(KeyframeOutput& k) const;
   /// (Re)starts the smoother window at x and resets what refers to the old window (the
   /// slip gate's reference, the keyframe clouds, last_kf).
-  void startWindow(const NavState& x, const ImuBias& bias, const KeyframeClock& clock = {});
+  void startWindow(const NavState& x, const ImuBias& bias);
   /// The keyframe's motion and dead-reckoning checks (HealthMonitor): the health event
   /// they raise, if any (kDeadReckoning, kImplausibleMotion), with its detail.
   bool checkRunHealth(double t, bool lidar_used, const Vec3& v_W);
@@ -176,6 +188,9 @@ struct Estimator::Impl {
   void reportDeadReckoning(double t);
   /// The IMU's and the registration's rotation into the gyro check; reports a disagreement.
   void checkGyroAgainstLidar(const ScanFrame& f, const Pose& T_target_L, bool map_target);
+  /// An accepted registration's rotation since the previous keyframe's into
+  /// time_offset_estimator; applies the estimate once it is known well enough.
+  void addRegisteredRotation(const ScanFrame& f, const Pose& T_target_L, bool map_target);
   /// Counts a registration's outcome into the summary.
   void countRegistration(RegistrationOutcome o);
   // estimator_scan_to_scan.cpp

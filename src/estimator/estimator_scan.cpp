@@ -8,7 +8,6 @@
 #include <chrono>
 
 #include "estimator_impl.h"
-#include "lion/backend/lidar_time_offset_factor.h"
 #include "lion/core/log_time.h"
 #include "lion/lidar/observability.h"
 
@@ -89,14 +88,14 @@ bool Estimator::Impl::imuBehindLidar() const {
 
 void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool after_gap, double time_offset_applied) {
   if (!have_keyframe) {
-    startFirstKeyframe(scan, t_end, keyframeClock(t_end, time_offset_applied));
+    startFirstKeyframe(scan, t_end);
     return;
   }
   ScanFrame f;
   f.t_start = Clock::now();
   f.scan = &scan;
   f.t_end = t_end;
-  f.clock = keyframeClock(t_end, time_offset_applied);
+  f.time_offset_applied = time_offset_applied;
   f.after_gap = after_gap;
   predict(f);
   preprocess(f);
@@ -111,24 +110,7 @@ void Estimator::Impl::processScan(const LidarScan& scan, double t_end, bool afte
   emitKeyframe(f);
 }
 
-KeyframeClock Estimator::Impl::keyframeClock(double t, double time_offset_applied) const {
-  KeyframeClock c;
-  c.time_offset_applied = time_offset_applied;
-  if (!config.extrinsics.estimate_time_offset || imu.empty()) return c;
-  // The gyroscope at t, interpolated between the samples around it (held at the ends).
-  const auto& s = imu.samples();
-  const auto after = std::lower_bound(s.begin(), s.end(), t, [](const ImuSample& a, double x) { return a.t < x; });
-  if (after == s.begin() || after == s.end()) {
-    c.gyro_B = (after == s.end() ? s.back() : s.front()).omega_B;
-    return c;
-  }
-  const ImuSample& a = *(after - 1);
-  const double w = (after->t > a.t) ? (t - a.t) / (after->t - a.t) : 0.0;
-  c.gyro_B = (1.0 - w) * a.omega_B + w * after->omega_B;
-  return c;
-}
-
-void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end, const KeyframeClock& clock) {
+void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end) {
   // Propagate the initial state to the scan end and start the window.
   PoseTrack track;
   const Preintegration pre = preintegrate(imu, imu_noise, init.state, init.bias, g_W, init.t, t_end, track);
@@ -136,7 +118,7 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end, co
   x0.t = t_end;
   const RangeLimits range{config.lidar.min_range, config.lidar.max_range};
   PreprocessResult pp = preprocessScan(scan, config.preprocess, range, motionFromTrack(track, t_end, T_B_L));
-  startWindow(x0, init.bias, clock);
+  startWindow(x0, init.bias);
   prev_cloud = pp.cloud;
   if (hasPoints(pp.cloud)) addKeyframeCloud(t_end, *pp.cloud, x0.T_W_B * T_B_L);
   if (hasPoints(pp.cloud)) long_baseline.add(t_end, pp.cloud);
@@ -146,7 +128,7 @@ void Estimator::Impl::startFirstKeyframe(const LidarScan& scan, double t_end, co
   restartOutput(last_kf.state, last_kf.bias, last_kf_cov);
   if (callbacks.on_keyframe) {
     KeyframeOutput k{t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L, false};
-    k.time_offset = time_offset;
+    fillTimeOffset(k);
     callbacks.on_keyframe(k);
   }
   updateHealth(t_end, HealthState::kOk, HealthEvent::kNone);
@@ -242,6 +224,7 @@ void Estimator::Impl::measureLidar(ScanFrame& f) {
     if (reg.gicp.converged && 2 * reg.gicp.num_inliers >= f.cloud->size()) {
       checkGyroAgainstLidar(f, reg.gicp.T_target_source, local_map != nullptr);
     }
+    if (reg.check.measurement) addRegisteredRotation(f, reg.gicp.T_target_source, local_map != nullptr);
     f.lidar = reg.check;
     if (local_map) {
       f.map_matched = true;
@@ -309,7 +292,7 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
   // Scan-to-map: the lidar factor ties the keyframe to the map instead of the previous keyframe.
   const auto& lidar_prev = f.map_measurement ? std::optional<LidarMeasurement>() : f.lidar.measurement;
   const SmootherResult res =
-      smoother->addKeyframe(f.t_end, *f.pre, lidar_prev, f.wheel.velocity, f.links, f.map_measurement, f.clock);
+      smoother->addKeyframe(f.t_end, *f.pre, lidar_prev, f.wheel.velocity, f.links, f.map_measurement);
   summary.long_baseline_factors += static_cast<std::size_t>(res.links_added);
   summary.long_baseline_rejected += static_cast<std::size_t>(res.links_ignored);
   f.backend_ms = msSince(t_back);
@@ -326,10 +309,6 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
     T_B_L = res.T_B_L;
     if (res.extrinsic_covariance_valid) T_B_L_sigma = res.extrinsic_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
     if (res.covariance_valid) last_kf_cov = res.covariance;
-    if (config.extrinsics.estimate_time_offset) {
-      time_offset = res.time_offset;  // applied to the scans from now on
-      if (res.time_offset_sigma_valid) time_offset_sigma = res.time_offset_sigma;
-    }
     return true;
   }
   // Divergence or a rejected keyframe: restart the window from the IMU prediction.
@@ -341,12 +320,7 @@ bool Estimator::Impl::smooth(ScanFrame& f) {
   NavState x = f.predicted;
   x.t = f.t_end;
   if (x.v_W.norm() > max_speed) x.v_W.setZero();
-  startWindow(x, last_kf.bias, f.clock);
-  if (config.extrinsics.estimate_time_offset) {
-    spdlog::warn("the time offset restarts from its prior (extrinsics.time_offset)");
-    time_offset = smoother->timeOffset();
-    time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
-  }
+  startWindow(x, last_kf.bias);
   if (config.extrinsics.estimate_online) {
     spdlog::warn("the online extrinsic restarts from its prior (extrinsics.T_B_L)");
     T_B_L = smoother->extrinsic();
@@ -426,6 +400,45 @@ void Estimator::Impl::checkGyroAgainstLidar(const ScanFrame& f, const Pose& T_ta
   updateHealth(f.t_end, HealthState::kError, HealthEvent::kImuUnits, summary.gyro_problem);
 }
 
+void Estimator::Impl::addRegisteredRotation(const ScanFrame& f, const Pose& T_target_L, bool map_target) {
+  const std::size_t keyframe = summary.keyframes + 1;  // this scan's keyframe number
+  point_dt_scratch.clear();
+  for (const LidarPoint& p : f.scan->points) point_dt_scratch.push_back(p.dt);
+  const TimeOffsetEstimator::ScanTimes times =
+      TimeOffsetEstimator::scanTimes(point_dt_scratch, f.scan->stamp, f.t_end, f.time_offset_applied);
+  // A pair needs the previous keyframe registered too and no IMU gap between.
+  if (last_registered && last_registered->keyframe + 1 == keyframe && !f.imu_gap) {
+    const Mat3 R_La_Lb = map_target ? Mat3(last_registered->R_W_L.transpose() * T_target_L.linear())
+                                    : Mat3(T_target_L.linear());
+    if (time_offset_estimator.addRotation(last_registered->times, times, R_La_Lb, T_B_L.linear())) {
+      const TimeOffsetEstimate& e = time_offset_estimator.estimate();
+      if ((e.worse_fit || e.axes_disagree) && time_offset != config.extrinsics.time_offset) {
+        const std::string why =
+            e.worse_fit ? fmt::format("made the registrations fit the gyroscope worse (residuals x{:.2f})", e.fit_ratio)
+                        : fmt::format("is not what the lidar axes tell alike ({:.2f}, {:.2f}, {:.2f} ms)",
+                                      1e3 * e.axis_offset.x(), 1e3 * e.axis_offset.y(), 1e3 * e.axis_offset.z());
+        spdlog::warn("{}: the lidar-IMU time offset estimate {:.2f} ms {}: back to extrinsics.time_offset {:.2f} ms "
+                     "until an estimate passes",
+                     sinceStartAndStamp(f.t_end), 1e3 * e.offset, why, 1e3 * config.extrinsics.time_offset);
+        time_offset = config.extrinsics.time_offset;
+        time_offset_logged.reset();  // applied again only where an estimate departs from the prior
+      }
+      if (config.extrinsics.apply_time_offset && e.usable && (e.departs_from_prior || time_offset_logged)) {
+        // Applied first where the data reject the prior; logged then and where it moved by
+        // more than its std since.
+        if (!time_offset_logged || std::abs(e.offset - *time_offset_logged) > e.sigma) {
+          spdlog::info("{}: lidar-IMU time offset {:.2f} ms +- {:.2f} ms from {} registration pairs ({:.0f} s): applied "
+                       "to the scans from now on (was {:.2f} ms)",
+                       sinceStartAndStamp(f.t_end), 1e3 * e.offset, 1e3 * e.sigma, e.pairs, e.span, 1e3 * time_offset);
+          time_offset_logged = e.offset;
+        }
+        time_offset = e.offset;  // the scans that arrive from now on
+      }
+    }
+  }
+  last_registered = RegisteredScan{times, keyframe, T_target_L.linear()};
+}
+
 void Estimator::Impl::countRegistration(RegistrationOutcome o) {
   switch (o) {
     case RegistrationOutcome::kFirstTry: ++summary.gicp_first_try; break;
@@ -455,13 +468,7 @@ void Estimator::Impl::updateMap(const ScanFrame& f) {
   // prediction drifted to: it does not go into the map (unless the map is empty).
   const bool placed_by_lidar = f.lidar.measurement.has_value();
   if (local_map && !placed_by_lidar && !local_map->empty()) return;
-  Pose T_W_B = last_kf.state.T_W_B;
-  if (config.extrinsics.estimate_time_offset) {
-    // The scan was taken at t_end + (estimate - offset applied): the body there.
-    T_W_B = bodyPoseAfter(T_W_B, last_kf.state.v_W, f.clock.gyro_B - last_kf.bias.gyro,
-                          time_offset - f.clock.time_offset_applied);
-  }
-  addKeyframeCloud(f.t_end, *f.cloud, T_W_B * T_B_L);
+  addKeyframeCloud(f.t_end, *f.cloud, last_kf.state.T_W_B * T_B_L);
 }
 
 void Estimator::Impl::addKeyframeCloud(double t, const PreprocessedCloud& cloud, const Pose& T_W_L) {
@@ -481,13 +488,25 @@ void Estimator::Impl::addKeyframeCloud(double t, const PreprocessedCloud& cloud,
 void Estimator::Impl::emitKeyframe(const ScanFrame& f) {
   if (callbacks.on_observability) callbacks.on_observability(f.obs);
   if (callbacks.on_keyframe) {
-    callbacks.on_keyframe({f.t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L,
-                           f.lidar.measurement.has_value(), f.standstill, T_B_L_sigma, time_offset, time_offset_sigma});
+    KeyframeOutput k{f.t_end, last_kf.state.T_W_B, last_kf.state.v_W, last_kf.bias, T_B_L,
+                     f.lidar.measurement.has_value(), f.standstill, T_B_L_sigma};
+    fillTimeOffset(k);
+    callbacks.on_keyframe(k);
   }
 }
 
-void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias, const KeyframeClock& clock) {
-  smoother->initialize(x, bias, {}, clock);
+void Estimator::Impl::fillTimeOffset(KeyframeOutput& k) const {
+  k.time_offset_applied = time_offset;
+  k.time_offset = time_offset;
+  k.time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
+  if (!config.extrinsics.estimate_time_offset || method != EstimatorMethod::kLion) return;
+  const TimeOffsetEstimate& e = time_offset_estimator.estimate();
+  k.time_offset = e.offset;
+  if (e.solved) k.time_offset_sigma = e.sigma;
+}
+
+void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias) {
+  smoother->initialize(x, bias);
   wheel_aiding.reset();
   long_baseline.clear();
   if (local_map && !local_map->empty()) {  // a restarted window is not tied to the old map

@@ -53,6 +53,8 @@ ExtrinsicVerdict judgeExtrinsic(const Pose& configured, const Pose& estimate, co
 
 void configureCalibrationRun(LionConfig& config) {
   config.extrinsics.estimate_online = true;
+  config.extrinsics.estimate_time_offset = true;
+  config.extrinsics.apply_time_offset = false;
   config.frontend.registration = FrontendRegistration::kScanToScan;
   if (config.long_baseline.keyframes <= 1) config.long_baseline.keyframes = 10;
 }

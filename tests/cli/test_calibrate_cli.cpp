@@ -1,6 +1,7 @@
 // `lion calibrate` end to end on simulated bags: a short handheld-calibration recording from
 // a guess 10 cm and 5 deg off on every axis writes a config that loads and whose observed
-// axes are near the simulator's truth; a still recording observes nothing: no file, exit 1.
+// axes and time offset are near the simulator's truth (also with the lidar stamps 20 ms late);
+// a still recording observes nothing: no file, exit 1.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -29,9 +30,20 @@ class CalibrateCli : public ::testing::Test {
            ("test-cli-calibrate-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
   }
-  /// Simulates handheld-calibration for `duration` s into dir_/sim; the truth from its calibration.yaml.
-  void simulate(double duration) {
-    const Result r = run(lion() + " simulate --scenario handheld-calibration --duration " + std::to_string(duration) +
+  /// Simulates handheld-calibration for `duration` s into dir_/sim; the truth from its
+  /// calibration.yaml. lidar_lag: the lidar stamps' lag (the scenario's lidar.time_offset).
+  void simulate(double duration, double lidar_lag = 0.0) {
+    std::string scenario = "handheld-calibration";
+    if (lidar_lag != 0.0) {
+      YAML::Node s = YAML::LoadFile(std::string(LION_SOURCE_DIR) + "/config/scenarios/handheld-calibration.yaml");
+      s["lidar"]["time_offset"] = lidar_lag;
+      fs::create_directories(dir_);
+      scenario = (dir_ / "handheld-calibration.yaml").string();
+      YAML::Emitter e;
+      e << s;
+      std::ofstream(scenario) << e.c_str() << "\n";
+    }
+    const Result r = run(lion() + " simulate --scenario " + scenario + " --duration " + std::to_string(duration) +
                          " --out " + (dir_ / "sim").string());
     ASSERT_EQ(r.status, 0) << r.out;
     truth_ = lion::loadConfigFile((dir_ / "sim/calibration.yaml").string()).extrinsics.T_B_L.toPose();
@@ -62,7 +74,13 @@ TEST_F(CalibrateCli, WritesAConfigWithTheObservedAxes) {
   const fs::path guess = writeGuess(), out = dir_ / "calib.yaml";
   const Result r = run(lion() + " calibrate " + bag().string() + " --config " + guess.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("spatial extrinsic T_B_L only"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("extrinsic T_B_L and lidar-IMU time offset"), std::string::npos) << r.out;
+  // The simulated clocks agree: the time offset is observed near 0 and written.
+  const std::size_t td_at = r.out.find("  time offset (t_imu = t_lidar + offset): ");
+  ASSERT_NE(td_at, std::string::npos) << r.out;
+  const std::string td_line = r.out.substr(td_at, r.out.find('\n', td_at) - td_at);
+  EXPECT_NE(td_line.find(" observed"), std::string::npos) << td_line;
+  EXPECT_EQ(td_line.find("not observed"), std::string::npos) << td_line;
   for (const char* axis : {"rx", "ry", "rz", "tx", "ty", "tz"}) {
     const std::size_t at = r.out.find(std::string("    ") + axis + " ");
     ASSERT_NE(at, std::string::npos) << axis << "\n" << r.out;
@@ -76,6 +94,8 @@ TEST_F(CalibrateCli, WritesAConfigWithTheObservedAxes) {
   const lion::LionConfig in = lion::loadConfigFile(guess.string());
   EXPECT_EQ(cal.imu.accel_noise_density, in.imu.accel_noise_density);
   EXPECT_FALSE(cal.extrinsics.estimate_online);
+  EXPECT_FALSE(cal.extrinsics.estimate_time_offset);
+  EXPECT_LT(std::abs(cal.extrinsics.time_offset), 0.001) << cal.extrinsics.time_offset;
   const lion::Pose T = cal.extrinsics.T_B_L.toPose();
   const lion::Vec3 e = T.translation() - truth_.translation();
   const double rot = lion::logSO3(truth_.linear().transpose() * T.linear()).norm();
@@ -88,6 +108,26 @@ TEST_F(CalibrateCli, WritesAConfigWithTheObservedAxes) {
                         (dir_ / "run").string());
   EXPECT_EQ(rr.status, 0) << rr.out;
   EXPECT_NE(rr.out.find("extrinsic T_B_L from config file"), std::string::npos) << rr.out;
+}
+
+// Lidar stamps 20 ms late: the first pass observes the time offset, the second calibrates the
+// extrinsic with it applied; both written.
+TEST_F(CalibrateCli, CalibratesTheTimeOffsetAndTheExtrinsicWithIt) {
+  ASSERT_NO_FATAL_FAILURE(simulate(20.0, 0.02));
+  const fs::path guess = writeGuess(), out = dir_ / "calib.yaml";
+  const Result r = run(lion() + " calibrate " + bag().string() + " --config " + guess.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("two passes"), std::string::npos) << r.out;
+  const lion::LionConfig cal = lion::loadConfigFile(out.string());
+  const lion::Pose T = cal.extrinsics.T_B_L.toPose();
+  const lion::Vec3 e = T.translation() - truth_.translation();
+  const double rot = lion::logSO3(truth_.linear().transpose() * T.linear()).norm();
+  std::printf("lion calibrate, 20 s handheld-calibration, lidar 20 ms late: time offset %.3f ms, error (%.4f, %.4f, "
+              "%.4f) m, rotation %.3f deg\n",
+              1e3 * cal.extrinsics.time_offset, e.x(), e.y(), e.z(), rot / kDeg);
+  EXPECT_LT(std::abs(cal.extrinsics.time_offset - (-0.02)), 0.001);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(e(i)), 0.01) << "axis " << i;
+  EXPECT_LT(rot, 0.3 * kDeg);
 }
 
 TEST_F(CalibrateCli, AStillRecordingWritesNothing) {

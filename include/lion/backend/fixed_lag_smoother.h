@@ -5,10 +5,7 @@
 /// keyframes, and optionally from an older keyframe of the window: LidarLink), optionally the wheel
 /// velocity of a keyframe (wheel_factor.h), the initial-state
 /// prior, the extrinsic prior, and the marginalization prior that keeps the information of
-/// keyframes older than the window (SmootherConfig::window). With
-/// extrinsics.estimate_time_offset one more state for the window, the lidar-IMU time offset
-/// td (a constant with a prior at extrinsics.time_offset, carried through marginalization
-/// as the extrinsic is), and the lidar factors of lidar_time_offset_factor.h.
+/// keyframes older than the window (SmootherConfig::window).
 ///
 /// Usage:
 ///   FixedLagSmoother s(config.smoother, config.extrinsics, Vec3(0, 0, -9.81));
@@ -50,9 +47,7 @@ class FixedLagSmoother {
   FixedLagSmoother& operator=(const FixedLagSmoother&) = delete;
 
   /// Starts (or restarts) the window with one keyframe at state.t and a prior on it.
-  /// clock: when its scan was taken (used with extrinsics.estimate_time_offset).
-  void initialize(const NavState& state, const ImuBias& bias, const StatePriorSigmas& sigmas = {},
-                  const KeyframeClock& clock = {});
+  void initialize(const NavState& state, const ImuBias& bias, const StatePriorSigmas& sigmas = {});
   bool initialized() const { return !window_.empty(); }
 
   /// Adds the keyframe at time t [s] > the previous keyframe's, with the IMU
@@ -68,20 +63,16 @@ class FixedLagSmoother {
   /// SmootherResult::links_ignored).
   /// lidar_map: optionally, the keyframe's absolute lidar pose from a map fixed in W
   /// (scan-to-map), a unary factor on T_W_Bj T_B_L (lidar_factor.h).
-  /// clock: when the keyframe's scan was taken (used with extrinsics.estimate_time_offset).
   SmootherResult addKeyframe(double t, const Preintegration& preint,
                              const std::optional<LidarMeasurement>& lidar = std::nullopt,
                              const std::optional<WheelVelocityMeasurement>& wheel = std::nullopt,
                              const std::vector<LidarLink>& links = {},
-                             const std::optional<LidarMapMeasurement>& lidar_map = std::nullopt,
-                             const KeyframeClock& clock = {});
+                             const std::optional<LidarMapMeasurement>& lidar_map = std::nullopt);
 
   /// The window's states, oldest first.
   std::vector<KeyframeEstimate> keyframes() const;
   KeyframeEstimate latest() const;
   Pose extrinsic() const;
-  /// The time offset td [s]: the estimate, or extrinsics.time_offset when not estimated.
-  double timeOffset() const { return time_offset_[0]; }
   const SmootherConfig& config() const { return config_; }
 
  private:
@@ -90,9 +81,8 @@ class FixedLagSmoother {
     double t = 0.0;
     double pose[7];        ///< T_W_B: [qx qy qz qw tx ty tz]
     double speed_bias[9];  ///< [v_W, b_a, b_g]
-    KeyframeClock clock;
   };
-  enum class FactorKind { kImu, kLidar, kWheel, kStatePrior, kExtrinsicPrior, kTimeOffsetPrior, kMarginalization };
+  enum class FactorKind { kImu, kLidar, kWheel, kStatePrior, kExtrinsicPrior, kMarginalization };
   struct Factor {
     FactorKind kind;
     std::unique_ptr<ceres::CostFunction> cost;
@@ -125,7 +115,7 @@ class FixedLagSmoother {
   void addWheelFactor(const WheelVelocityMeasurement& wheel, Keyframe& cur);
 
   // solve, step by step.
-  using StateSnapshot = std::vector<std::vector<double>>;  ///< pose, speed_bias per keyframe, then T_B_L, td
+  using StateSnapshot = std::vector<std::vector<double>>;  ///< pose, speed_bias per keyframe, then T_B_L
   /// Solves the window's problem; restores the states when the solution is not usable.
   SmootherResult solve();
   /// Parameter blocks (the extrinsic constant unless estimated online; the oldest pose
@@ -140,7 +130,6 @@ class FixedLagSmoother {
   void computeCovariances(ceres::Problem& problem, SmootherResult& res);
   void readPoseCovariance(const ceres::Covariance& covariance, bool computed, SmootherResult& res) const;
   void readExtrinsicCovariance(const ceres::Covariance& covariance, bool computed, SmootherResult& res) const;
-  void readTimeOffsetCovariance(const ceres::Covariance& covariance, bool computed, SmootherResult& res) const;
 
   // Window shrinking: marginalization (or dropping) of the states older than the window.
   /// Removes the oldest keyframes while the window spans config.window; returns how many.
@@ -158,7 +147,6 @@ class FixedLagSmoother {
   PoseManifold manifold_;
   std::deque<std::unique_ptr<Keyframe>> window_;
   double T_B_L_[7];
-  double time_offset_[1];  ///< td [s]; a parameter block only with extrinsics.estimate_time_offset
   std::vector<Factor> factors_;
   bool dropped_any_ = false;  ///< SmootherConfig::marginalize == false and a state was dropped
   /// Keyframe time of the last extrinsic covariance attempt (a failed one is retried one

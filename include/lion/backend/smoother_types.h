@@ -17,15 +17,6 @@ struct StatePriorSigmas {
   double gyro_bias = 0.01;     ///< [rad/s]
 };
 
-/// When a keyframe's scan was taken, for the online time offset
-/// (extrinsics.estimate_time_offset): the keyframe time is the scan's time shifted by
-/// time_offset_applied, and the gyroscope read gyro_B (raw, bias not removed) then. The
-/// lidar factors place the scan at the keyframe time plus (time offset - time_offset_applied).
-struct KeyframeClock {
-  double time_offset_applied = 0.0;  ///< [s]
-  Vec3 gyro_B = Vec3::Zero();        ///< [rad/s]
-};
-
 /// One keyframe state of the window.
 struct KeyframeEstimate {
   NavState state;              ///< state.t is the keyframe time [s]
@@ -56,12 +47,6 @@ struct SmootherResult {
   /// while estimate_online; valid only in the calls that computed it.
   Mat6 extrinsic_covariance = Mat6::Identity();
   bool extrinsic_covariance_valid = false;
-  /// The lidar-IMU time offset (t_imu = t_lidar_stamp + time_offset) [s]: the estimate
-  /// while extrinsics.estimate_time_offset, else the configured value; its marginal std,
-  /// computed with the extrinsic's (every covariance_interval), valid only when computed.
-  double time_offset = 0.0;
-  double time_offset_sigma = 0.0;
-  bool time_offset_sigma_valid = false;
   SolverReport solver;
   int window_size = 0;         ///< keyframes in the window after this call
   int marginalized = 0;        ///< keyframes marginalized (or dropped) in this call

@@ -130,6 +130,8 @@ struct ExtrinsicsConfig : cfg::Section {
   bool estimate_time_offset = false;
   double time_offset = 0.0;
   double time_offset_sigma = 0.02;
+  double time_offset_apply_sigma = 0.002;
+  bool apply_time_offset = true;
 
   template <class V>
   void visit(V& v) {
@@ -142,16 +144,22 @@ struct ExtrinsicsConfig : cfg::Section {
     v("prior_sigma_translation", prior_sigma_translation, cfg::positive(), "prior std of the online extrinsic's translation [m]");
     v("prior_sigma_rotation", prior_sigma_rotation, cfg::positive(), "prior std of the online extrinsic's rotation [rad]");
     v("covariance_interval", covariance_interval, cfg::nonNegative(),
-      "with estimate_online / estimate_time_offset: period of the extrinsic's and the time offset's marginal "
-      "covariance (extrinsics.csv, run summary); 0: never [s]");
+      "with estimate_online: period of the extrinsic's marginal covariance (extrinsics.csv, run summary); 0: never "
+      "[s]");
     v("estimate_time_offset", estimate_time_offset, cfg::any(),
-      "estimate the lidar-IMU time offset in the smoother, with a prior at time_offset (off: time_offset is applied "
-      "as it is)");
+      "estimate the lidar-IMU time offset online from the registrations' rotations against the gyroscope, with a "
+      "prior at time_offset; the estimate is applied to the scans once observed (time_offset_apply_sigma) where it "
+      "departs from time_offset by more than 3 sigma (off: time_offset is applied as it is)");
     v("time_offset", time_offset, cfg::range(-0.5, 0.5),
       "lidar clock against the IMU's: t_imu = t_lidar_stamp + time_offset; positive when the lidar stamps lead (are "
       "earlier than) the IMU clock, negative when they lag it, e.g. -0.005 for stamps taken 5 ms late on receipt; "
       "every scan stamp is shifted by it (the prior with estimate_time_offset) [s]");
     v("time_offset_sigma", time_offset_sigma, cfg::positive(), "prior std of the estimated time offset [s]");
+    v("time_offset_apply_sigma", time_offset_apply_sigma, cfg::positive(),
+      "with estimate_time_offset: the estimate's std below which it is observed (after at least 10 s of registered "
+      "motion); an observed estimate that departs from time_offset by more than 3 sigma replaces it on the scans [s]");
+    v("apply_time_offset", apply_time_offset, cfg::any(),
+      "with estimate_time_offset: apply the observed estimate to the scans (false: estimate and report it only)");
   }
 };
 

@@ -72,9 +72,21 @@ struct EstimatorSummary {
   /// Its sigmas [rotation rad; translation m] (KeyframeOutput::T_B_L_sigma; NaN: unknown).
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
   bool time_offset_online = false;  ///< LION estimated the time offset (extrinsics.estimate_time_offset)
-  /// The final time offset (t_imu = t_lidar_stamp + time_offset) [s] and its std (NaN: unknown).
+  /// The final time offset (t_imu = t_lidar_stamp + time_offset) [s]: the estimate (its prior
+  /// when nothing observed it) with its std (NaN: fixed or no estimate), or the fixed value;
+  /// the registration pairs it came from; the offset applied to the last scans.
   double time_offset = 0.0;
   double time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
+  std::size_t time_offset_pairs = 0;
+  double time_offset_applied = 0.0;
+  /// The estimate is known to extrinsics.time_offset_apply_sigma (over 10 s of motion, and
+  /// it fits no worse than the prior): observed. It is applied to the scans where it also
+  /// departs from the prior by more than 3 sigma (time_offset_applied says what was used).
+  bool time_offset_observed = false;
+  /// Per lidar axis the estimate its rotations alone give, its std, and whether the axes
+  /// disagree (TimeOffsetEstimate: then it is not observed).
+  Vec3 time_offset_axes = Vec3::Zero(), time_offset_axes_sigma = Vec3::Zero();
+  bool time_offset_axes_disagree = false;
 };
 
 class Estimator {

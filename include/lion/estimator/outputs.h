@@ -25,11 +25,13 @@ struct KeyframeOutput {
   /// from the latest extrinsic covariance (extrinsics.covariance_interval); NaN while the
   /// extrinsic is fixed or before the first covariance.
   Vec6 T_B_L_sigma = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
-  /// The lidar-IMU time offset (t_imu = t_lidar_stamp + time_offset) [s]: the estimate
-  /// with extrinsics.estimate_time_offset, else the configured value; its std from the
-  /// latest covariance (NaN while fixed or before the first covariance).
+  /// The lidar-IMU time offset (t_imu = t_lidar_stamp + time_offset) [s]: the latest
+  /// estimate with extrinsics.estimate_time_offset (its prior before the first), else the
+  /// configured value; its std (NaN while fixed or before the first estimate); the offset
+  /// applied to the scans (the estimate once it is known to time_offset_apply_sigma).
   double time_offset = 0.0;
   double time_offset_sigma = std::numeric_limits<double>::quiet_NaN();
+  double time_offset_applied = 0.0;
 };
 
 /// A LION keyframe's deskewed, downsampled cloud in W, at the keyframe's smoothed pose when
