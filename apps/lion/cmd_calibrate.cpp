@@ -3,7 +3,7 @@
 // Runs LION with the lidar-IMU extrinsic T_B_L and the time offset estimated online
 // (configureCalibrationRun: scan-to-scan front-end, long-baseline links), prints each axis
 // and the time offset with its sigma and its observed / not observed verdict (judgeExtrinsic;
-// the time offset is observed once its estimate was applied, TimeOffsetEstimate::usable), and
+// the time offset: TimeOffsetEstimate::usable; it is estimated, not applied, during a pass), and
 // writes a config that `lion run --config` reads: the input config (or an empty one) with
 // extrinsics.T_B_L replaced by the calibrated extrinsic, whose observed axes come from the
 // estimate and the others stay as configured, and extrinsics.time_offset set when observed
@@ -104,7 +104,8 @@ std::string snippetComment(const CalibrateOptions& o, const lion::ExtrinsicVerdi
                   rot ? sigma(i) * 180.0 / M_PI : sigma(i), rot ? "deg" : "m", v.word(i));
     c += buf;
   }
-  std::snprintf(buf, sizeof(buf), ", time offset %.2f ms +- %.2f ms %s", 1e3 * s.time_offset, 1e3 * s.time_offset_sigma,
+  std::snprintf(buf, sizeof(buf), ", time offset %.2f ms +- %.2f ms %s", 1e3 * s.time_offset,
+                std::isfinite(s.time_offset_sigma) ? 1e3 * s.time_offset_sigma : 0.0,
                 s.time_offset_observed ? "observed" : "not observed");
   c += buf;
   c += "\n# ";
@@ -138,6 +139,10 @@ CalibrationPass runPass(const CalibrateOptions& o, const lion::LionConfig& confi
 }
 
 void printTimeOffset(const lion::EstimatorSummary& s, const lion::ExtrinsicsConfig& e) {
+  if (!std::isfinite(s.time_offset_sigma)) {
+    std::printf("  time offset (t_imu = t_lidar + offset): no estimate (no registered motion), not observed\n");
+    return;
+  }
   std::printf("  time offset (t_imu = t_lidar + offset): %.2f ms +- %.2f ms from %zu registration pairs, %s (prior %.2f "
               "ms +- %.2f ms; observed once its std is below extrinsics.time_offset_apply_sigma %.2f ms)\n",
               1e3 * s.time_offset, 1e3 * s.time_offset_sigma, s.time_offset_pairs,

@@ -62,6 +62,28 @@ void printHealthStretches(const std::vector<lion::HealthEpisodeTotals>& episodes
   }
 }
 
+/// The online time offset: the estimate, whether it was observed (and why not), what the
+/// scans use.
+void printOnlineTimeOffset(const lion::EstimatorSummary& s) {
+  std::printf("  time offset (online, t_imu = t_lidar + offset): ");
+  if (!std::isfinite(s.time_offset_sigma)) {
+    std::printf("no estimate (no registered motion); the scans kept %.2f ms\n", 1e3 * s.time_offset_applied);
+    return;
+  }
+  std::printf("%.2f ms +- %.2f ms from %zu registration pairs; ", 1e3 * s.time_offset, 1e3 * s.time_offset_sigma,
+              s.time_offset_pairs);
+  if (!s.time_offset_observed) {
+    const char* why = s.time_offset_axes_disagree ? "the lidar's rotation axes tell different offsets"
+                      : s.time_offset_worse_fit   ? "the scans deskewed with it fit the gyroscope worse"
+                                                  : "its std stays above extrinsics.time_offset_apply_sigma, or under 10 s of motion";
+    std::printf("not observed (%s); the scans kept %.2f ms\n", why, 1e3 * s.time_offset_applied);
+    return;
+  }
+  std::printf("observed; the scans use %.2f ms", 1e3 * s.time_offset_applied);
+  if (!s.time_offset_departs) std::printf(" (an estimate within 3 sigma of the configured offset is not applied)");
+  std::printf("\n");
+}
+
 void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double wall,
                            const lion::ExtrinsicsConfig& extrinsics) {
   std::printf("  data: %.1f s, %zu IMU samples, %zu scans\n", span, s.imu_samples, s.scans);
@@ -101,17 +123,7 @@ void printEstimatorSummary(const lion::EstimatorSummary& s, double span, double 
     std::printf("\n");
   }
   if (s.time_offset_online) {
-    std::printf("  time offset (online, t_imu = t_lidar + offset): %.2f ms", 1e3 * s.time_offset);
-    if (std::isfinite(s.time_offset_sigma)) std::printf(" +- %.2f ms", 1e3 * s.time_offset_sigma);
-    std::printf(" from %zu registration pairs; ", s.time_offset_pairs);
-    if (!s.time_offset_observed) {
-      std::printf("not observed (its std stays above extrinsics.time_offset_apply_sigma, or under 10 s of motion): the "
-                  "scans kept %.2f ms\n",
-                  1e3 * s.time_offset_applied);
-    } else {
-      std::printf("observed; the scans use %.2f ms%s\n", 1e3 * s.time_offset_applied,
-                  s.time_offset_applied == s.time_offset ? "" : " (an estimate within 3 sigma of the prior is not applied)");
-    }
+    printOnlineTimeOffset(s);
   } else if (s.time_offset != 0.0) {
     std::printf("  time offset (fixed, extrinsics.time_offset): %.2f ms applied to the lidar stamps\n", 1e3 * s.time_offset);
   }

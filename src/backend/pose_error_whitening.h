@@ -1,6 +1,6 @@
 #pragma once
-// The measured pose and the whitening shared by the lidar factors (lidar_factor.h,
-// lidar_time_offset_factor.h): residual = S [Log(dR); dt] with dT = T_meas^-1 T_pred.
+// The measured pose and the whitening shared by the lidar factors (lidar_factor.h):
+// residual = S [Log(dR); dt] with dT = T_meas^-1 T_pred.
 #include <ceres/rotation.h>
 
 #include "lion/core/se3.h"

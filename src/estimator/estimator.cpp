@@ -25,11 +25,12 @@ ImuPropagatorOptions propagatorOptions(const LionConfig& c) {
   o.max_dt = ImuGapRule::fromConfig(c.imu).max_interval;
   return o;
 }
-TimeOffsetEstimatorOptions timeOffsetOptions(const ExtrinsicsConfig& e) {
+TimeOffsetEstimatorOptions timeOffsetOptions(const ExtrinsicsConfig& e, double gap) {
   TimeOffsetEstimatorOptions o;
   o.prior = e.time_offset;
   o.prior_sigma = e.time_offset_sigma;
   o.apply_sigma = e.time_offset_apply_sigma;
+  o.max_reading_gap = gap;
   return o;
 }
 }  // namespace
@@ -52,7 +53,7 @@ Estimator::Impl::Impl(const LionConfig& c, EstimatorMethod m, EstimatorCallbacks
       long_baseline(c.long_baseline, c.lidar.rate, c.smoother.window),
       T_B_L(c.extrinsics.T_B_L.toPose()),
       time_offset(c.extrinsics.time_offset),
-      time_offset_estimator(timeOffsetOptions(c.extrinsics)),
+      time_offset_estimator(timeOffsetOptions(c.extrinsics, ImuGapRule::fromConfig(c.imu).max_interval)),
       propagator(propagatorOptions(c)),
       monitor(c.health),
       health_log(kNumHealthEvents, LogLimiter(3, 10.0)) {
@@ -216,6 +217,8 @@ EstimatorSummary Estimator::summary() const {
     s.time_offset_axes = e.axis_offset;
     s.time_offset_axes_sigma = e.axis_sigma;
     s.time_offset_axes_disagree = e.axes_disagree;
+    s.time_offset_worse_fit = e.worse_fit;
+    s.time_offset_departs = e.departs_from_prior;
   }
   s.health = impl_->monitor.totals();
   s.lidar_gaps = impl_->lidar_guard.stats().gaps;

@@ -117,7 +117,8 @@ struct Estimator::Impl {
   /// extrinsics.estimate_time_offset: the offset from the registrations' rotations against
   /// the gyroscope (time_offset_estimator.h), fed by every accepted registration.
   TimeOffsetEstimator time_offset_estimator;
-  /// The latest registered scan: its stamp (lidar clock), its keyframe number, T_target_L.
+  /// The latest registered scan: its times (ScanTimes), its keyframe number, its registered
+  /// rotation (scan-to-map: R_W_L in the map; scan-to-scan: relative to the previous scan).
   struct RegisteredScan {
     TimeOffsetEstimator::ScanTimes times;
     std::size_t keyframe = 0;

@@ -401,6 +401,7 @@ void Estimator::Impl::checkGyroAgainstLidar(const ScanFrame& f, const Pose& T_ta
 }
 
 void Estimator::Impl::addRegisteredRotation(const ScanFrame& f, const Pose& T_target_L, bool map_target) {
+  if (!config.extrinsics.estimate_time_offset) return;
   const std::size_t keyframe = summary.keyframes + 1;  // this scan's keyframe number
   point_dt_scratch.clear();
   for (const LidarPoint& p : f.scan->points) point_dt_scratch.push_back(p.dt);
@@ -463,6 +464,7 @@ void Estimator::Impl::updateMap(const ScanFrame& f) {
     }
     local_map->clear();
     ++summary.map_resets;
+    last_registered.reset();
   }
   // A keyframe placed by the IMU alone (its scan rejected) would put its points where the
   // prediction drifted to: it does not go into the map (unless the map is empty).
@@ -507,6 +509,7 @@ void Estimator::Impl::fillTimeOffset(KeyframeOutput& k) const {
 
 void Estimator::Impl::startWindow(const NavState& x, const ImuBias& bias) {
   smoother->initialize(x, bias);
+  last_registered.reset();  // the next registration is against a new map: no pair across it
   wheel_aiding.reset();
   long_baseline.clear();
   if (local_map && !local_map->empty()) {  // a restarted window is not tied to the old map

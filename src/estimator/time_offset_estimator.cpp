@@ -55,9 +55,11 @@ void TimeOffsetEstimator::addGyro(double t, const Vec3& omega_B) {
 }
 
 void TimeOffsetEstimator::dropOldGyro() {
-  // Keep what the oldest pair needs at the largest shifts of td and dc (and a reading
+  // Pairs older than max_age behind the newest reading go (without registrations the
+  // readings would pile up behind the last pair); then keep what the oldest pair needs at the largest shifts of td and dc (and a reading
   // before it); without pairs, the readings of the last second on top.
-  const double oldest = pairs_.empty() ? gyro_t_.back() - 1.0 : pairs_.front().a.t - pairs_.front().a.lag[0];
+  while (!pairs_.empty() && pairs_.front().a.t + opt_.prior < gyro_t_.back() - opt_.max_age) pairs_.pop_front();
+  const double oldest = pairs_.empty() ? gyro_t_.back() - 1.0 - opt_.prior : pairs_.front().a.t - pairs_.front().a.lag[0];
   const double keep_from = oldest + opt_.prior - 2.0 * opt_.max_shift - 0.05;
   while (gyro_t_.size() > 2 && gyro_t_[1] < keep_from) {
     gyro_t_.pop_front();
@@ -116,15 +118,19 @@ bool TimeOffsetEstimator::addRotation(const ScanTimes& a, const ScanTimes& b, co
 
 TimeOffsetEstimator::Attitude TimeOffsetEstimator::attitude(const Vec3& b_g) const {
   Attitude a;
+  a.max_reading_gap = opt_.max_reading_gap;
   a.t.assign(gyro_t_.begin(), gyro_t_.end());
   a.w.assign(gyro_.begin(), gyro_.end());
   a.R.resize(a.t.size());
+  a.gaps_before.assign(a.t.size() + 1, 0);
   if (a.t.empty()) return a;
   a.b_g = b_g;
   a.R[0].setIdentity();
   for (std::size_t i = 1; i < a.t.size(); ++i) {
+    a.gaps_before[i] = a.gaps_before[i - 1] + ((a.t[i] - a.t[i - 1] > opt_.max_reading_gap) ? 1 : 0);
     a.R[i] = orthonormalize(a.R[i - 1] * expSO3((0.5 * (a.w[i - 1] + a.w[i]) - b_g) * (a.t[i] - a.t[i - 1])));
   }
+  a.gaps_before[a.t.size()] = a.gaps_before[a.t.size() - 1];
   return a;
 }
 
@@ -145,6 +151,13 @@ bool TimeOffsetEstimator::Attitude::at(double s, Mat3& R_out) const {
 bool TimeOffsetEstimator::Attitude::between(double s1, double s2, const Mat3& R_B_L, Mat3& Q) const {
   Mat3 R1, R2;
   if (!at(s1, R1) || !at(s2, R2)) return false;
+  // No IMU gap between s1 and s2: interval k = (t[k], t[k+1]) holds s when t[k] <= s < t[k+1].
+  const auto interval = [this](double s) {
+    const auto i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s) - t.begin());
+    return i == 0 ? std::size_t{0} : std::min(i - 1, t.size() - 1);
+  };
+  const std::size_t k1 = std::min(interval(s1), interval(s2)), k2 = std::max(interval(s1), interval(s2));
+  if (gaps_before[k2 + 1] != gaps_before[k1]) return false;
   Q = R_B_L.transpose() * R1.transpose() * R2 * R_B_L;
   return true;
 }

@@ -79,8 +79,7 @@ TEST_F(CalibrateCli, WritesAConfigWithTheObservedAxes) {
   const std::size_t td_at = r.out.find("  time offset (t_imu = t_lidar + offset): ");
   ASSERT_NE(td_at, std::string::npos) << r.out;
   const std::string td_line = r.out.substr(td_at, r.out.find('\n', td_at) - td_at);
-  EXPECT_NE(td_line.find(" observed"), std::string::npos) << td_line;
-  EXPECT_EQ(td_line.find("not observed"), std::string::npos) << td_line;
+  EXPECT_NE(td_line.find("pairs, observed (prior"), std::string::npos) << td_line;
   for (const char* axis : {"rx", "ry", "rz", "tx", "ty", "tz"}) {
     const std::size_t at = r.out.find(std::string("    ") + axis + " ");
     ASSERT_NE(at, std::string::npos) << axis << "\n" << r.out;

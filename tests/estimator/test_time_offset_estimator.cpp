@@ -102,8 +102,9 @@ RunResult runOn(const Rig& rig, const std::function<double(int)>& applied, const
 TEST(TimeOffsetEstimator, ScanTimesBinThePointTimes) {
   std::vector<float> dt = sweepTimes();
   dt.push_back(std::numeric_limits<float>::quiet_NaN());  // ignored
-  const TimeOffsetEstimator::ScanTimes s = TimeOffsetEstimator::scanTimes(dt, 10.0, 10.1 + 0.02, 0.02);
-  EXPECT_DOUBLE_EQ(s.t, 10.1);
+  // Stamp and end in the IMU clock (shifted by the 20 ms applied), as the estimator passes them.
+  const TimeOffsetEstimator::ScanTimes s = TimeOffsetEstimator::scanTimes(dt, 10.0 + 0.02, 10.1 + 0.02, 0.02);
+  EXPECT_NEAR(s.t, 10.1, 1e-12);
   EXPECT_DOUBLE_EQ(s.applied, 0.02);
   ASSERT_EQ(s.bins, TimeOffsetEstimator::kTimeBins);
   double total = 0.0, mean_lag = 0.0;
@@ -112,8 +113,8 @@ TEST(TimeOffsetEstimator, ScanTimesBinThePointTimes) {
     mean_lag += s.weight[j] * s.lag[j];
   }
   EXPECT_NEAR(total, 1.0, 1e-12);
-  EXPECT_NEAR(mean_lag, 0.02 + 0.05, 1e-6);  // the stamp 10.0 is 0.12 before the end; points' mean 0.05 after it
-  EXPECT_NEAR(s.lag[0], 0.02 + 0.09, 1e-3);  // the earliest bin's mean
+  EXPECT_NEAR(mean_lag, 0.05, 1e-6);  // the points' mean 0.05 s before the end
+  EXPECT_NEAR(s.lag[0], 0.09, 1e-3);  // the earliest bin's mean
   // No per-point times: one bin at the stamp.
   const TimeOffsetEstimator::ScanTimes flat = TimeOffsetEstimator::scanTimes(std::vector<float>(10, 0.0f), 5.0, 5.0, 0.0);
   ASSERT_EQ(flat.bins, 1u);
@@ -195,12 +196,78 @@ TEST(TimeOffsetEstimator, RejectsPairsItCannotUse) {
   est.solve(Mat3::Identity());
   EXPECT_FALSE(est.estimate().solved);
   EXPECT_EQ(est.estimate().offset, 0.0);
-  // Readings out of order or repeated are ignored.
-  est.addGyro(2.0, Vec3::Zero());
-  est.addGyro(1.5, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
-  est.addGyro(2.0, Vec3::Constant(1.0));
-  est.solve(Mat3::Identity());
-  EXPECT_FALSE(est.estimate().solved);
+}
+
+TEST(TimeOffsetEstimator, IgnoresBadReadingsAndNoPairSpansAGap) {
+  TimeOffsetEstimator::ScanTimes a, b;
+  a.t = 1.0;
+  b.t = 1.1;
+  a.bins = b.bins = 1;
+  a.weight[0] = b.weight[0] = 1.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  {
+    TimeOffsetEstimator est;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = 0.005 * i;
+      est.addGyro(t, Vec3::Zero());
+      est.addGyro(t + 0.0025, Vec3::Constant(nan));  // not finite: ignored
+      est.addGyro(t - 0.001, Vec3::Constant(1.0));   // out of order: ignored
+    }
+    for (int i = 0; i < 20; ++i) est.addRotation(a, b, Mat3::Identity(), Mat3::Identity());
+    est.solve(Mat3::Identity());
+    ASSERT_TRUE(est.estimate().solved);
+    EXPECT_TRUE(std::isfinite(est.estimate().offset));
+    EXPECT_NEAR(est.estimate().gyro_bias.norm(), 0.0, 1e-9);
+  }
+  {
+    // A 0.2 s gap in the readings over the pairs: none is used.
+    TimeOffsetEstimator est;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = 0.005 * i;
+      if (t > 0.95 && t < 1.15) continue;
+      est.addGyro(t, Vec3::Zero());
+    }
+    for (int i = 0; i < 20; ++i) est.addRotation(a, b, Mat3::Identity(), Mat3::Identity());
+    est.solve(Mat3::Identity());
+    EXPECT_FALSE(est.estimate().solved);
+  }
+}
+
+// One lidar axis that follows another offset (as a ground robot's vibrating roll did): the
+// axes disagree and the estimate is not usable; consistent axes agree.
+TEST(TimeOffsetEstimator, AxesThatTellDifferentOffsetsMakeItUnusable) {
+  const Attitude att(handheldRate, 30.0);
+  const std::vector<float> dt = sweepTimes();
+  for (const bool split : {false, true}) {
+    TimeOffsetEstimator est;
+    Rig rig, other;
+    rig.td = 0.01;
+    other.td = 0.03;
+    double t_imu = 0.5;
+    TimeOffsetEstimator::ScanTimes prev;
+    Mat3 R_prev, R_prev_other;
+    for (int k = 0; k < 200; ++k) {
+      const double t = 1.0 + 0.1 * k;
+      for (; t_imu < t + 0.35; t_imu += 0.005) est.addGyro(t_imu, handheldRate(t_imu));
+      const TimeOffsetEstimator::ScanTimes s = TimeOffsetEstimator::scanTimes(dt, t - 0.1 + rig.td, t + rig.td, rig.td);
+      const Mat3 R = registered(att, rig, s), R_other = registered(att, other, s);
+      if (k > 0) {
+        Vec3 phi = logSO3(R_prev.transpose() * R);
+        if (split) phi.x() = logSO3(R_prev_other.transpose() * R_other).x();
+        est.addRotation(prev, s, expSO3(phi), rig.R_B_L);
+      }
+      prev = s;
+      R_prev = R;
+      R_prev_other = R_other;
+    }
+    est.solve(rig.R_B_L);
+    const TimeOffsetEstimate& e = est.estimate();
+    EXPECT_EQ(e.axes_disagree, split);
+    EXPECT_EQ(e.usable, !split);
+    if (!split) {
+      EXPECT_NEAR(e.offset, rig.td, 1e-4);
+    }
+  }
 }
 
 }  // namespace

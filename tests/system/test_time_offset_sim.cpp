@@ -75,7 +75,7 @@ TEST(TimeOffsetSim, EstimatesWithoutApplyingIt) {
 }
 
 // Issue target: within 2 ms on the robot scenarios after 20 s: NOT met after 20 s (22 s runs:
-// -23.6 ms for -20, +39.0 for +30, +1.5 for 0, seed 1). After 60 s of the slalom it is.
+// -23.3 ms for -20, +39.0 for +30, +1.5 for 0, seed 1). After 60 s of the slalom it is.
 TEST(TimeOffsetSim, ConvergesWithin2msOnTheRobotSlalomAfter60s) {
   const OffsetRun late = estimateOn("calibration", 0.02, 60.0, 1);
   EXPECT_LT(std::abs(late.summary.time_offset - (-0.02)), 0.002);
@@ -87,7 +87,9 @@ TEST(TimeOffsetSim, ConvergesWithin2msOnTheRobotSlalomAfter60s) {
 
 // On arch-coal-mine's shaft the rotation rate hardly changes: the offset is barely observed.
 // An uncorrected 20 ms offset degrades t(%); the fixed extrinsics.time_offset that matches
-// restores the run without offset exactly; estimating does not apply what it cannot tell.
+// restores the run without offset exactly. Estimating applies +9.5 ms (the wrong sign) at
+// 14 s, the axis check takes it back at 25 s: at the end the scans use no more than the
+// prior's error (checked), the wrong stretch in between is not.
 TEST(TimeOffsetSim, OnTheShaftAFixedOffsetRestoresTheAccuracy) {
   constexpr double kDuration = 60.0;
   const auto tPercent = [&](double lag, const std::function<void(LionConfig&)>& tweak) {

@@ -87,6 +87,8 @@ struct EstimatorSummary {
   /// disagree (TimeOffsetEstimate: then it is not observed).
   Vec3 time_offset_axes = Vec3::Zero(), time_offset_axes_sigma = Vec3::Zero();
   bool time_offset_axes_disagree = false;
+  bool time_offset_worse_fit = false;  ///< the scans deskewed near it fit worse than at the prior
+  bool time_offset_departs = false;    ///< more than 3 sigma from the prior
 };
 
 class Estimator {

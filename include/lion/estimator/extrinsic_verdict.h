@@ -48,8 +48,8 @@ ExtrinsicVerdict judgeExtrinsic(const Pose& configured, const Pose& estimate, co
 /// The settings of a calibration run (`lion calibrate`, the calibration tests) on top of a
 /// config: the extrinsic estimated online from extrinsics.T_B_L, the lidar-IMU time offset
 /// estimated online from extrinsics.time_offset but not applied (time_offset_estimator.h: its
-/// model needs no applied offset; applying a ground robot's 20 s estimate, a few ms off,
-/// moved the extrinsic by up to 8 mm), the scan-to-scan front-end
+/// model needs no applied offset; applying a ground robot's 20 s estimate, a few ms off, left
+/// the extrinsic up to 16 mm off where it is within 8.4 mm without), the scan-to-scan front-end
 /// (online estimation needs it), and long-baseline links to the keyframe 10 scans back
 /// (long_baseline.keyframes, when the config leaves them off): they see the lever arm over ten
 /// times the rotation (x, y within 7 mm on `calibration` against 12 mm without).

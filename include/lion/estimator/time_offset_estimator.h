@@ -49,6 +49,8 @@ struct TimeOffsetEstimatorOptions {
   double min_span = 10.0;             ///< [s] pairs' total duration before the estimate is usable
   double max_shift = 0.25;            ///< [s] |td - prior| bound (the gyroscope history kept)
   std::size_t max_pairs = 3000;       ///< the oldest pairs are dropped beyond this
+  double max_age = 300.0;             ///< [s] pairs older than this behind the newest reading are dropped
+  double max_reading_gap = 0.05;      ///< [s] an interval between readings longer than this is a gap: no pair across it
   std::size_t solve_every = 10;       ///< pairs between two solves (at least a quarter of the pairs held)
   int iterations = 4;                 ///< Gauss-Newton iterations per solve
   double min_rotation_noise = 1e-5;   ///< [rad] floor of sigma_r
@@ -89,8 +91,10 @@ class TimeOffsetEstimator {
     std::array<double, kTimeBins> lag{}, weight{};
     std::size_t bins = 0;
   };
-  /// A scan's times from its points' dt (relative to the stamp), the reference time `end`
-  /// (IMU clock) and the offset applied to it. Without per-point times: one bin at the stamp.
+  /// A scan's times from its points' dt (relative to the stamp), the stamp and the reference
+  /// time `end` (both in the IMU clock: shifted by the offset applied) and that offset.
+  /// Without per-point times: one bin at the stamp; the estimate then is the offset of the
+  /// instant the registration represents (the sweep's effective middle), not of the stamp.
   static ScanTimes scanTimes(const std::vector<float>& point_dt, double stamp, double end, double applied);
 
   explicit TimeOffsetEstimator(const TimeOffsetEstimatorOptions& o = {});
@@ -124,9 +128,13 @@ class TimeOffsetEstimator {
     std::vector<double> t;
     std::vector<Vec3> w;
     std::vector<Mat3> R;
+    /// gaps_before[k]: how many of the intervals (t[j], t[j+1]), j < k, are longer than
+    /// max_reading_gap (k = 0 .. t.size()).
+    std::vector<std::size_t> gaps_before;
+    double max_reading_gap = 0.05;
     Vec3 b_g = Vec3::Zero();
     bool at(double s, Mat3& R_out) const;
-    /// Q(s1, s2) of the lidar frame; false outside the readings.
+    /// Q(s1, s2) of the lidar frame; false outside the readings or across a gap.
     bool between(double s1, double s2, const Mat3& R_B_L, Mat3& Q) const;
   };
   Attitude attitude(const Vec3& b_g) const;
