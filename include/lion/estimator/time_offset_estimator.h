@@ -16,8 +16,9 @@
 /// One pair (a, b) of consecutive registered scans with measured rotation R_La_Lb:
 ///   r = Log((D_a^T Q(t_a + o_a, t_b + o_b) D_b)^T R_La_Lb)  in R^3
 /// so a scan deskewed with a wrong offset still informs the right one. Unknowns
-/// x = [td, dc, b_g]; dr/dtd and dr/ddc by central differences, dr/db_g ~ (t_b - t_a) R_L_B
-/// (the residual is exact, so Gauss-Newton converges to the exact minimum).
+/// x = [td, dc, b_g]; dr/dtd and dr/ddc by central differences of the exact residual,
+/// dr/db_g ~ (t_b - t_a) R_L_B to first order (it ignores the rotation by D and Q, so the bias
+/// is estimated approximately; it is a nuisance here).
 ///
 /// Noise: per lidar axis, sigma_r from the residuals (1.4826 MAD), Huber at 3 sigma, plus
 /// the model's own error: kModelError of the offset's effect J_td (o - td) on each pair (the
