@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "common/run_command.h"
+#include "lion_cli.h"
 #include "lion/config/lion_config.h"
 #include "lion/core/so3.h"
 
@@ -19,8 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using Result = lion::test::CommandResult;
 
-Result run(const std::string& cmd) { return lion::test::runCommand(cmd + " 2>&1"); }
-std::string lion() { return std::string(LION_CLI); }
+using lion::test::cli::run;
+using lion::test::cli::lion;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 class CalibrateCli : public ::testing::Test {

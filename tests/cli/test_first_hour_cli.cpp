@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "common/run_command.h"
+#include "lion_cli.h"
 #include "lion/io/bag_writer.h"
 
 namespace {
@@ -21,8 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using Result = lion::test::CommandResult;
 
-Result run(const std::string& cmd) { return lion::test::runCommand(cmd + " 2>&1"); }
-std::string lion() { return std::string(LION_CLI); }
+using lion::test::cli::run;
+using lion::test::cli::lion;
 
 std::string contents(const fs::path& p) { return lion::test::fileContents(p.string()); }
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "common/run_command.h"
+#include "lion_cli.h"
 #include "lion/eval/evaluate.h"
 #include "lion/io/point_cloud_file.h"
 #include "lion/io/tum.h"
@@ -19,10 +19,8 @@ namespace fs = std::filesystem;
 
 using Result = lion::test::CommandResult;
 
-/// The command with its stderr merged into the output.
-Result run(const std::string& cmd) { return lion::test::runCommand(cmd + " 2>&1"); }
-
-std::string lion() { return std::string(LION_CLI); }
+using lion::test::cli::lion;
+using lion::test::cli::run;
 
 std::vector<std::string> lines(const fs::path& p) {
   std::ifstream in(p);

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "child_process.h"
-#include "common/run_command.h"
+#include "lion_cli.h"
 
 namespace {
 
@@ -28,8 +28,8 @@ using lion::test::waitFor;
 using Result = lion::test::CommandResult;
 using std::chrono::seconds;
 
-Result run(const std::string& cmd) { return lion::test::runCommand(cmd + " 2>&1"); }
-std::string lion() { return std::string(LION_CLI); }
+using lion::test::cli::run;
+using lion::test::cli::lion;
 
 std::string contents(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

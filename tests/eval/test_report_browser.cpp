@@ -191,59 +191,46 @@ class ReportBrowser : public ::testing::Test {
     }
     dir_ = testing::reportTestDir("test_report_browser");
   }
+  /// Writes runs into dir_/runs (write_runs), renders their report and loads it in Chromium:
+  /// it must exit 0 without console lines and leave a screenshot that is not blank (a blank
+  /// 1280x2000 page compresses to a few kB; tables, text and plots to far more).
+  void renderAndCheck(void (*write_runs)(const fs::path&), PngInfo& info) {
+    const fs::path runs = dir_ / "runs";
+    write_runs(runs);
+    const ReportOptions options;
+    const fs::path page = runs / "report.html";
+    writeReportFile(page.string(), renderReportHtml(loadReportData(runs.string(), options), options));
+    const fs::path png = dir_ / "report.png";
+    const BrowserRun run = runChromium(chromium_, page, png, dir_);
+    ASSERT_FALSE(run.timed_out) << "chromium did not finish within " << kTimeoutSeconds << " s\n" << run.log;
+    EXPECT_TRUE(WIFEXITED(run.status) && WEXITSTATUS(run.status) == 0) << run.log;
+    EXPECT_EQ(consoleLines(run.log), "");
+    ASSERT_TRUE(fs::exists(png)) << run.log;
+    info = parsePng(readFile(png));
+    ASSERT_TRUE(info.valid);
+    EXPECT_GT(info.idat_bytes, 60000u);
+    const double share = contentShare(png, dir_);
+    if (share >= 0.0) {
+      EXPECT_GT(share, 0.01);
+    }
+  }
   std::string chromium_;
   fs::path dir_;
 };
 
 TEST_F(ReportBrowser, LoadsWithoutConsoleErrorsAndRendersTheFigures) {
-  const fs::path runs = dir_ / "runs";
-  testing::writeReportFixture(runs);
-  const ReportOptions options;
-  const fs::path page = runs / "report.html";
-  writeReportFile(page.string(), renderReportHtml(loadReportData(runs.string(), options), options));
-
-  const fs::path png = dir_ / "report.png";
-  const BrowserRun run = runChromium(chromium_, page, png, dir_);
-  ASSERT_FALSE(run.timed_out) << "chromium did not finish within " << kTimeoutSeconds << " s\n" << run.log;
-  EXPECT_TRUE(WIFEXITED(run.status) && WEXITSTATUS(run.status) == 0) << run.log;
-  EXPECT_EQ(consoleLines(run.log), "");
-
-  ASSERT_TRUE(fs::exists(png)) << run.log;
-  const PngInfo info = parsePng(readFile(png));
-  ASSERT_TRUE(info.valid);
+  PngInfo info;
+  ASSERT_NO_FATAL_FAILURE(renderAndCheck(testing::writeReportFixture, info));
   EXPECT_EQ(info.width, static_cast<std::uint32_t>(kWidth));
   EXPECT_EQ(info.height, static_cast<std::uint32_t>(kHeight));
-  // A blank 1280x2000 page compresses to a few kB; tables, text and plots to far more.
-  EXPECT_GT(info.idat_bytes, 60000u);
-  const double share = contentShare(png, dir_);
-  if (share >= 0.0) {
-    EXPECT_GT(share, 0.01);
-  }
 }
 
 // The report of real runs without ground truth (the run's own figures) renders as well,
 // and the page Chromium built holds every section (its DOM, dumped after the scripts ran).
 TEST_F(ReportBrowser, TheReportWithoutGroundTruthRenders) {
-  const fs::path runs = dir_ / "runs";
-  testing::writeRunFixtureWithoutGroundTruth(runs);
-  const ReportOptions options;
-  const fs::path page = runs / "report.html";
-  writeReportFile(page.string(), renderReportHtml(loadReportData(runs.string(), options), options));
-
-  const fs::path png = dir_ / "report.png";
-  const BrowserRun run = runChromium(chromium_, page, png, dir_);
-  ASSERT_FALSE(run.timed_out) << "chromium did not finish within " << kTimeoutSeconds << " s\n" << run.log;
-  EXPECT_TRUE(WIFEXITED(run.status) && WEXITSTATUS(run.status) == 0) << run.log;
-  EXPECT_EQ(consoleLines(run.log), "");
-  ASSERT_TRUE(fs::exists(png)) << run.log;
-  const PngInfo info = parsePng(readFile(png));
-  ASSERT_TRUE(info.valid);
-  EXPECT_GT(info.idat_bytes, 60000u);
-  const double share = contentShare(png, dir_);
-  if (share >= 0.0) {
-    EXPECT_GT(share, 0.01);
-  }
-
+  PngInfo info;
+  ASSERT_NO_FATAL_FAILURE(renderAndCheck(testing::writeRunFixtureWithoutGroundTruth, info));
+  const fs::path page = dir_ / "runs" / "report.html";
   const std::string dom = dumpDom(chromium_, page, dir_);
   ASSERT_FALSE(dom.empty()) << "chromium --dump-dom gave nothing";
   for (const char* id : {"fig-top", "fig-side", "fig-speed", "fig-kappa", "fig-health", "fig-source", "fig-cost",
